@@ -596,3 +596,540 @@ fn forces_sum_componentwise() {
     c += Forces::default();
     assert_eq!(c, want);
 }
+
+// ---------------------------------------------------------------------------------------------
+// MMG standard method (Yasukawa & Yoshimura 2015), each force worked from the paper's formulas
+// ---------------------------------------------------------------------------------------------
+//
+// The coefficients are read from tests/data/kvlcc2_mmg_reference.toml (the paper's KVLCC2
+// set, Tables 1–4, copied into the repo) and the formulas are written out here in the paper's
+// own form (eqs. 8, 14–16, 23–46: α_R with an arctangent, u_R with 1/J²), not in the
+// rearranged forms the code evaluates, so a slip in either shows.
+
+fn mmg_ref(section: &str, key: &str) -> f64 {
+    let v: toml::Value = toml::from_str(include_str!("data/kvlcc2_mmg_reference.toml")).unwrap();
+    v[section][key]
+        .as_float()
+        .unwrap_or_else(|| panic!("reference {section}.{key}"))
+}
+
+fn mmg_parts(
+    ship: &Ship,
+) -> (
+    &shipdyn::forces::mmg::MmgHull,
+    &shipdyn::forces::mmg::MmgPropeller,
+    &shipdyn::forces::mmg::MmgRudder,
+) {
+    use shipdyn::ship::{Hull, Propeller, Rudder};
+    match (&ship.hull, &ship.propeller, &ship.rudder) {
+        (Hull::Mmg(h), Propeller::Mmg(p), Rudder::Mmg(r)) => (h, p, r),
+        _ => panic!("kvlcc2 is an MMG ship"),
+    }
+}
+
+/// Eq. 8 with the paper's hull coefficients: (X_H, Y_H, N_H) in N, N m at full scale
+/// (ρ 1025, L 320 m, d 20.8 m).
+fn mmg_hull_paper(u: f64, v: f64, r: f64) -> [f64; 3] {
+    let h = |k: &str| mmg_ref("hull", k);
+    let (l, d, rho) = (320.0, 20.8, 1025.0);
+    let big_u = (u * u + v * v).sqrt();
+    let (vp, rp) = (v / big_u, r * l / big_u);
+    let x = -h("R0_prime")
+        + h("Xvv") * vp.powi(2)
+        + h("Xvr") * vp * rp
+        + h("Xrr") * rp.powi(2)
+        + h("Xvvvv") * vp.powi(4);
+    let y = h("Yv") * vp
+        + h("Yr") * rp
+        + h("Yvvv") * vp.powi(3)
+        + h("Yvvr") * vp.powi(2) * rp
+        + h("Yvrr") * vp * rp.powi(2)
+        + h("Yrrr") * rp.powi(3);
+    let n = h("Nv") * vp
+        + h("Nr") * rp
+        + h("Nvvv") * vp.powi(3)
+        + h("Nvvr") * vp.powi(2) * rp
+        + h("Nvrr") * vp * rp.powi(2)
+        + h("Nrrr") * rp.powi(3);
+    let q = 0.5 * rho * l * d * big_u * big_u;
+    [q * x, q * y, q * l * n]
+}
+
+#[test]
+fn mmg_hull_forces_are_eq_8_with_the_paper_set() {
+    use shipdyn::forces::HullModel;
+    let ship = Ship::load("kvlcc2", "full").unwrap();
+    let (hull, _, _) = mmg_parts(&ship);
+    // Drifting to port while turning to starboard, and the mirror with other magnitudes
+    // (|r'| = 0.14 and 0.85, below the R'_max = 2 floor).
+    for (u, v, r) in [(7.0, -0.6, 0.003), (3.0, 0.9, -0.0083), (7.9, 0.0, 0.0)] {
+        let f = hull.hull_forces(u, v, r);
+        let [x, y, n] = mmg_hull_paper(u, v, r);
+        close(f.x, x, &format!("X_H at {u} {v} {r}"));
+        close(f.y, y, &format!("Y_H at {u} {v} {r}"));
+        if n != 0.0 {
+            close(f.n, n, &format!("N_H at {u} {v} {r}"));
+        } else {
+            assert_eq!(f.n, 0.0);
+        }
+    }
+    // Straight ahead only the resistance: X_H = −½ ρ L d U² R'_0.
+    let f = hull.hull_forces(7.9, 0.0, 0.0);
+    close(f.x, -0.5 * 1025.0 * 320.0 * 20.8 * 7.9 * 7.9 * 0.022, "R_0");
+    // Beyond |r'| = 2 (r' = 28.6 here) the polynomial is evaluated at U_s = |r| L / 2 and
+    // r' = ±2 (the documented floor of Motion::hull_scaling): the same as the paper's
+    // formula at a surge speed that gives U = U_s with the same v.
+    let (u, v, r) = (0.2, 0.1, 0.01);
+    let us = 0.01 * 320.0 / 2.0;
+    let f = hull.hull_forces(u, v, r);
+    let [x, y, n] = mmg_hull_paper((us * us - v * v).sqrt(), v, r);
+    close(f.x, x, "X_H beyond the floor");
+    close(f.y, y, "Y_H beyond the floor");
+    close(f.n, n, "N_H beyond the floor");
+    // At rest and not turning: no hull force.
+    assert_eq!(
+        hull.hull_forces(0.0, 0.0, 0.0),
+        shipdyn::forces::Forces::default()
+    );
+    // Added masses: m_x = m'_x ½ ρ L² d, m_y alike, J_z = J'_z ½ ρ L⁴ d.
+    let q = 0.5 * 1025.0 * 320.0f64.powi(2) * 20.8;
+    let a = hull.added_masses(&ship.particulars);
+    close(a.mx, mmg_ref("added_mass", "mx_prime") * q, "m_x");
+    close(a.my, mmg_ref("added_mass", "my_prime") * q, "m_y");
+    close(
+        a.jz,
+        mmg_ref("added_mass", "Jz_prime") * q * 320.0 * 320.0,
+        "J_z",
+    );
+    close(ship.inertia.mx, a.mx, "inertia m_x");
+}
+
+/// Eqs. 14–16: J_P = u (1 − w_P)/(n D_P), (1 − w_P) = (1 − w_P0) [1 + (1 − exp(−C1 |β_P|))
+/// (C2 − 1)], β_P = β − x'_P r', C2 by the sign of β_P; T = ρ n² D_P⁴ K_T(J_P),
+/// X_P = (1 − t_P) T.
+#[test]
+fn mmg_propeller_is_eqs_14_to_16_with_the_paper_set() {
+    use shipdyn::forces::PropellerModel;
+    let ship = Ship::load("kvlcc2", "full").unwrap();
+    let (_, prop, _) = mmg_parts(&ship);
+    let pr = |k: &str| mmg_ref("propeller", k);
+    let (l, dp, rho) = (320.0, 9.86, 1025.0);
+    // β_P > 0 (drifting to port, v < 0) and β_P < 0 (drifting to starboard); n = 1.4 rps.
+    for (u, v, r, pos) in [(7.0, -0.8, 0.002, true), (6.0, 0.7, -0.001, false)] {
+        let n = 1.4;
+        let big_u = f64::hypot(u, v);
+        let beta = (-v / u).atan();
+        let beta_p = beta - pr("xP_prime") * r * l / big_u;
+        assert_eq!(beta_p > 0.0, pos);
+        let c2 = if pos {
+            pr("C2_betaP_pos")
+        } else {
+            pr("C2_betaP_neg")
+        };
+        let wake =
+            (1.0 - pr("wP0")) * (1.0 + (1.0 - (-pr("C1") * beta_p.abs()).exp()) * (c2 - 1.0));
+        let j = u * wake / (n * dp);
+        let kt = pr("k0") + pr("k1") * j + pr("k2") * j * j;
+        let thrust = rho * n * n * dp.powi(4) * kt;
+        let s = prop.propeller(&ship.particulars, u, v, r, n);
+        close(s.one_minus_wp, wake, "1 - w_P");
+        close(s.j, j, "J_P");
+        close(s.kt, kt, "K_T");
+        close(s.thrust, thrust, "T");
+        close(s.thrust_x, (1.0 - pr("tP")) * thrust, "X_P");
+        close(prop.kt(j), kt, "K_T(J)");
+    }
+    // Straight ahead the wake is w_P0.
+    let s = prop.propeller(&ship.particulars, 7.0, 0.0, 0.0, 1.4);
+    close(s.one_minus_wp, 1.0 - pr("wP0"), "1 - w_P0");
+    // No K_Q in the paper's set: no torque.
+    assert!(prop.torque_coefficient(0.5).is_none());
+}
+
+/// Eqs. 23–46 in the paper's form for (u, v, r, δ, n) at full scale; returns (X_R, Y_R, N_R).
+fn mmg_rudder_paper(
+    u: f64,
+    v: f64,
+    r: f64,
+    delta: f64,
+    n: f64,
+    one_minus_wp: f64,
+    kt: f64,
+) -> [f64; 3] {
+    let rd = |k: &str| mmg_ref("rudder", k);
+    let (l, dp, hr, ar, rho) = (320.0, 9.86, 15.80, 112.5, 1025.0);
+    let big_u = f64::hypot(u, v);
+    let beta = (-v / u).atan();
+    let beta_r = beta - rd("lR_prime") * r * l / big_u;
+    let gamma = if beta_r < 0.0 {
+        rd("gammaR_betaR_neg")
+    } else {
+        rd("gammaR_betaR_pos")
+    };
+    let v_r = big_u * gamma * beta_r;
+    let eta = dp / hr;
+    let j = u * one_minus_wp / (n * dp);
+    let slip = 1.0 + rd("kappa") * ((1.0 + 8.0 * kt / (std::f64::consts::PI * j * j)).sqrt() - 1.0);
+    let u_r = rd("epsilon") * u * one_minus_wp * (eta * slip * slip + (1.0 - eta)).sqrt();
+    let alpha = delta - (v_r / u_r).atan();
+    let f_n = 0.5 * rho * ar * rd("f_alpha") * (u_r * u_r + v_r * v_r) * alpha.sin();
+    [
+        -(1.0 - rd("tR")) * f_n * delta.sin(),
+        -(1.0 + rd("aH")) * f_n * delta.cos(),
+        -(rd("xR_prime") * l + rd("aH") * rd("xH_prime") * l) * f_n * delta.cos(),
+    ]
+}
+
+#[test]
+fn mmg_rudder_is_eqs_23_to_46_with_the_paper_set() {
+    use shipdyn::forces::{PropellerModel, RudderModel};
+    let ship = Ship::load("kvlcc2", "full").unwrap();
+    let (_, prop, rudder) = mmg_parts(&ship);
+    let p = &ship.particulars;
+    // β_R < 0 and β_R > 0 (both flow-straightening coefficients), rudder to starboard and to
+    // port, and propellers loaded so hard (J = 0.004 and 4e-5, below the code's J = 0.01 switch
+    // to its form without 1/J²) that the slipstream dominates.
+    for (u, v, r, delta_deg, n) in [
+        (7.0, 0.4, 0.001, 20.0f64, 1.4),
+        (7.0, -0.5, 0.002, -15.0, 1.4),
+        (5.0, -0.2, -0.003, 35.0, 1.0),
+        (0.1, 0.02, 0.0001, 25.0, 1.5),
+        (1e-3, 0.0, 0.0, -30.0, 1.5),
+    ] {
+        let s = prop.propeller(p, u, v, r, n);
+        let delta: f64 = delta_deg.to_radians();
+        let want = mmg_rudder_paper(u, v, r, delta, n, s.one_minus_wp, s.kt);
+        let got = rudder.rudder_forces(p, u, v, r, delta, &s);
+        let what = format!(
+            "rudder at u {u} v {v} r {r} delta {delta_deg} n {n} (J {:.4})",
+            s.j
+        );
+        close(got.x, want[0], &format!("X_R, {what}"));
+        close(got.y, want[1], &format!("Y_R, {what}"));
+        close(got.n, want[2], &format!("N_R, {what}"));
+    }
+    // A windmilling propeller (K_T < 0 at J = 2.1) adds no slipstream (the module's documented
+    // choice; the paper's square root would slow the flow): u_R = ε u (1 − w_P), eq. with κ = 0.
+    let (u, n, delta) = (7.0, 0.2, 10f64.to_radians());
+    let s = prop.propeller(p, u, 0.0, 0.0, n);
+    assert!(s.kt < 0.0, "K_T {}", s.kt);
+    let eps = mmg_ref("rudder", "epsilon");
+    let u_r = eps * u * s.one_minus_wp;
+    let f_n = 0.5 * 1025.0 * 112.5 * mmg_ref("rudder", "f_alpha") * u_r * u_r * delta.sin();
+    let got = rudder.rudder_forces(p, u, 0.0, 0.0, delta, &s);
+    close(
+        got.y,
+        -(1.0 + mmg_ref("rudder", "aH")) * f_n * delta.cos(),
+        "Y_R windmilling",
+    );
+    // At rest (u = v = r = 0) the rudder gives no force, whatever the propeller does: the
+    // code scales the rudder inflow with the hull's speed and has none there.
+    let s = prop.propeller(p, 0.0, 0.0, 0.0, 0.0);
+    assert_eq!(
+        rudder.rudder_forces(p, 0.0, 0.0, 0.0, delta, &s),
+        shipdyn::forces::Forces::default()
+    );
+    // Beyond the hull floor (|r'| = 14 > 2): U_s = |r| L / 2 and the drift angle replaced by
+    // −v/U_s (documented in the module): v_R = U_s γ_R (−v/U_s − l'_R · 2).
+    let (u, v, r) = (0.2, 0.1, 0.01);
+    let us = r * 320.0 / 2.0;
+    let s = prop.propeller(p, u, v, r, 0.0);
+    let beta_r = -v / us - mmg_ref("rudder", "lR_prime") * 2.0;
+    assert!(beta_r > 0.0);
+    let v_r = us * mmg_ref("rudder", "gammaR_betaR_pos") * beta_r;
+    let u_r = eps * u * s.one_minus_wp; // n = 0: J = 0, no slipstream
+    let alpha = delta - (v_r / u_r).atan();
+    let f_n =
+        0.5 * 1025.0 * 112.5 * mmg_ref("rudder", "f_alpha") * (u_r * u_r + v_r * v_r) * alpha.sin();
+    let got = rudder.rudder_forces(p, u, v, r, delta, &s);
+    close(
+        got.y,
+        -(1.0 + mmg_ref("rudder", "aH")) * f_n * delta.cos(),
+        "Y_R beyond the floor",
+    );
+}
+
+/// Isherwood's regression at a row with the A5 (C/L) term (170°, Table 1: A0 −2.707,
+/// A1 3.97, A2 −0.175, A3 0.126, A5 1.81; B0 0.125, B2 0.046, B3 −0.012; C0 0.0851,
+/// C2 −0.0122, C3 0.0025, C5 −0.220) and at 0° and 180° (C_Y = C_N = 0 by symmetry; the end
+/// rows of the table).
+const ROW_170: (f64, [f64; 7], [f64; 7], [f64; 6]) = (
+    170.0,
+    [-2.707, 3.97, -0.175, 0.126, 0.0, 1.81, 0.0],
+    [0.125, 0.0, 0.046, -0.012, 0.0, 0.0, 0.0],
+    [0.0851, 0.0, -0.0122, 0.0025, 0.0, -0.220],
+);
+
+#[test]
+fn isherwood_stern_rows_and_ends() {
+    let ship = Ship::load("kvlcc2", "full").unwrap();
+    let w = ship.wind.as_ref().unwrap();
+    let (deg, a, b, c) = ROW_170;
+    let want = isherwood_kvlcc2(&a, &b, &c);
+    let got = w.coefficients(deg.to_radians());
+    for k in 0..3 {
+        close(got[k], want[k], &format!("coefficient {k} at 170 deg"));
+    }
+    // 0°: A0 2.152, A1 −5.00, A2 0.243, A3 −0.164; 180°: A0 −2.529, A1 3.76, A2 −0.174,
+    // A3 0.128, A5 1.55 (Table 1); both with B = C = 0.
+    let head = isherwood_kvlcc2(
+        &[2.152, -5.00, 0.243, -0.164, 0.0, 0.0, 0.0],
+        &[0.0; 7],
+        &[0.0; 6],
+    );
+    let stern = isherwood_kvlcc2(
+        &[-2.529, 3.76, -0.174, 0.128, 0.0, 1.55, 0.0],
+        &[0.0; 7],
+        &[0.0; 6],
+    );
+    assert_eq!(w.coefficients(0.0), head);
+    for g in [std::f64::consts::PI, 4.0] {
+        let got = w.coefficients(g);
+        close(got[0], stern[0], "C_X at 180 deg (and clamped beyond)");
+        assert_eq!((got[1], got[2]), (0.0, 0.0));
+    }
+    // Head wind resists (C_X < 0), following wind pushes.
+    assert!(head[0] < 0.0 && stern[0] > 0.0, "{head:?} {stern:?}");
+    // Calm air on a ship at rest: no force (and no NaN from the angle of a zero vector).
+    assert_eq!(
+        w.forces(0.0, 1.0, 0.3, 0.0, 0.0),
+        shipdyn::forces::Forces::default()
+    );
+}
+
+/// The defaults of the wind block and the model-scale conversion, against Isherwood's
+/// regression worked here: container300 gives L_OA but no A_SS, C, S or M (defaults 0.2 A_L,
+/// ½ L_OA, L_OA + 2 A_L/L_OA, 1); the KVLCC2 model scales the full-scale areas by (7/320)²
+/// and lengths by 7/320 (`for_lpp_m = 320`), which leaves every ratio but 2 A_T/B² unchanged.
+#[test]
+fn isherwood_defaults_and_model_scale() {
+    let (deg, a, b, c) = ROWS[2];
+    let ship = Ship::load("container300", "full").unwrap();
+    let w = ship.wind.as_ref().unwrap();
+    let (at, al, loa, beam) = (1052.18, 8284.25, 299.85, ship.particulars.beam);
+    let (ass, cc, m, s) = (0.2 * al, 0.5 * loa, 1.0, loa + 2.0 * al / loa);
+    let x = [
+        2.0 * al / (loa * loa),
+        2.0 * at / (beam * beam),
+        loa / beam,
+        s / loa,
+        cc / loa,
+    ];
+    let cx =
+        -(a[0] + a[1] * x[0] + a[2] * x[1] + a[3] * x[2] + a[4] * x[3] + a[5] * x[4] + a[6] * m);
+    let cy = b[0]
+        + b[1] * x[0]
+        + b[2] * x[1]
+        + b[3] * x[2]
+        + b[4] * x[3]
+        + b[5] * x[4]
+        + b[6] * ass / al;
+    let cn = c[0] + c[1] * x[0] + c[2] * x[1] + c[3] * x[2] + c[4] * x[3] + c[5] * x[4];
+    let got = w.coefficients(deg.to_radians());
+    close(got[0], cx, "container300 C_X at 150");
+    close(got[1], cy, "container300 C_Y at 150");
+    close(got[2], cn, "container300 C_N at 150");
+    assert_eq!(
+        (w.frontal_area, w.lateral_area, w.loa, w.rho_air),
+        (at, al, loa, 1.225)
+    );
+
+    let full = Ship::load("kvlcc2", "full").unwrap();
+    let model = Ship::load("kvlcc2", "model").unwrap();
+    let (wf, wm) = (full.wind.as_ref().unwrap(), model.wind.as_ref().unwrap());
+    let lambda: f64 = 7.0 / 320.0;
+    close(wm.frontal_area, 1200.0 * lambda * lambda, "model A_T");
+    close(wm.lateral_area, 3900.0 * lambda * lambda, "model A_L");
+    close(wm.loa, 1.03 * 7.0, "model L_OA");
+    // The model's beam (1.27 m) is not exactly 58 m × 7/320, so only 2 A_T/B² moves.
+    for (deg, a, b, c) in ROWS {
+        let (at, al, ass, cc, loa) = (
+            1200.0 * lambda * lambda,
+            3900.0 * lambda * lambda,
+            1000.0 * lambda * lambda,
+            180.0 * lambda,
+            1.03 * 7.0,
+        );
+        let s = loa + 2.0 * al / loa;
+        let x = [
+            2.0 * al / (loa * loa),
+            2.0 * at / (1.27 * 1.27),
+            loa / 1.27,
+            s / loa,
+            cc / loa,
+        ];
+        let cx = -(a[0]
+            + a[1] * x[0]
+            + a[2] * x[1]
+            + a[3] * x[2]
+            + a[4] * x[3]
+            + a[5] * x[4]
+            + a[6] * 1.0);
+        let cy = b[0]
+            + b[1] * x[0]
+            + b[2] * x[1]
+            + b[3] * x[2]
+            + b[4] * x[3]
+            + b[5] * x[4]
+            + b[6] * ass / al;
+        let cn = c[0] + c[1] * x[0] + c[2] * x[1] + c[3] * x[2] + c[4] * x[3] + c[5] * x[4];
+        let got = wm.coefficients(deg.to_radians());
+        close(got[0], cx, &format!("model C_X at {deg}"));
+        close(got[1], cy, &format!("model C_Y at {deg}"));
+        close(got[2], cn, &format!("model C_N at {deg}"));
+        let full = wf.coefficients(deg.to_radians());
+        assert!(
+            (got[0] - full[0]).abs() < 0.01,
+            "{deg}: {got:?} vs {full:?}"
+        );
+    }
+    // A given L_OA and perimeter S scale with the model too (S enters through A4 S/L).
+    let text = include_str!("../../../ships/kvlcc2.toml").replace(
+        "mast_groups = 1.0",
+        "mast_groups = 2.0\nloa_m = 330.0\nlateral_perimeter_m = 420.0",
+    );
+    let file = shipdyn::ShipFile::from_toml(&text, "kvlcc2 + S").unwrap();
+    let (f, m) = (
+        file.build("full").unwrap().wind.unwrap(),
+        file.build("model").unwrap().wind.unwrap(),
+    );
+    close(m.loa, 330.0 * lambda, "model L_OA given");
+    let (deg, a, _, _) = ROWS[1];
+    // C_X at 90°: −(A0 + A4 S/L + A6 M), with A1–A3, A5 = 0 in that row.
+    close(
+        f.coefficients(deg.to_radians())[0],
+        -(a[0] + a[4] * 420.0 / 330.0 + a[6] * 2.0),
+        "C_X at 90 with S and M given",
+    );
+    close(
+        m.coefficients(deg.to_radians())[0],
+        f.coefficients(deg.to_radians())[0],
+        "model C_X with S given",
+    );
+}
+
+/// Every field of the wind block is checked, with its name and the allowed range in the
+/// message; the range ends themselves are accepted (A_SS = 0, A_SS = A_L, C = L_OA, M = 0).
+#[test]
+fn wind_block_errors_name_the_field() {
+    let base = include_str!("../../../ships/kvlcc2.toml");
+    let build = |from: &str, to: &str| {
+        assert!(base.contains(from), "{from}");
+        shipdyn::ShipFile::from_toml(&base.replace(from, to), "w")
+            .unwrap()
+            .build("full")
+    };
+    for (from, to, field) in [
+        (
+            "frontal_area_m2 = 1200.0",
+            "frontal_area_m2 = 0.0",
+            "wind.frontal_area_m2",
+        ),
+        (
+            "lateral_area_m2 = 3900.0",
+            "lateral_area_m2 = -1.0",
+            "wind.lateral_area_m2",
+        ),
+        (
+            "lateral_area_m2 = 3900.0",
+            "lateral_area_m2 = nan",
+            "wind.lateral_area_m2",
+        ),
+        ("for_lpp_m = 320.0", "for_lpp_m = 0.0", "wind.for_lpp_m"),
+        (
+            "mast_groups = 1.0",
+            "mast_groups = 1.0\nloa_m = 0.0",
+            "wind.loa_m",
+        ),
+        (
+            "mast_groups = 1.0",
+            "mast_groups = 1.0\nlateral_perimeter_m = 0.0",
+            "wind.lateral_perimeter_m",
+        ),
+        (
+            "mast_groups = 1.0",
+            "mast_groups = 1.0\nrho_air_kg_m3 = 0.0",
+            "wind.rho_air_kg_m3",
+        ),
+        (
+            "centroid_from_bow_m = 180.0",
+            "centroid_from_bow_m = 0.0",
+            "wind.centroid_from_bow_m",
+        ),
+        (
+            "centroid_from_bow_m = 180.0",
+            "centroid_from_bow_m = 330.0",
+            "wind.centroid_from_bow_m",
+        ),
+        (
+            "superstructure_area_m2 = 1000.0",
+            "superstructure_area_m2 = 3901.0",
+            "wind.superstructure_area_m2",
+        ),
+        (
+            "superstructure_area_m2 = 1000.0",
+            "superstructure_area_m2 = -1.0",
+            "wind.superstructure_area_m2",
+        ),
+        (
+            "mast_groups = 1.0",
+            "mast_groups = -1.0",
+            "wind.mast_groups",
+        ),
+        ("mast_groups = 1.0", "mast_groups = nan", "wind.mast_groups"),
+    ] {
+        let e = build(from, to).unwrap_err().to_string();
+        assert!(e.contains(field), "{to}: {e}");
+    }
+    for (from, to) in [
+        (
+            "superstructure_area_m2 = 1000.0",
+            "superstructure_area_m2 = 0.0",
+        ),
+        (
+            "superstructure_area_m2 = 1000.0",
+            "superstructure_area_m2 = 3900.0",
+        ),
+        ("centroid_from_bow_m = 180.0", "centroid_from_bow_m = 329.6"),
+        ("mast_groups = 1.0", "mast_groups = 0.0"),
+    ] {
+        let s = build(from, to).unwrap_or_else(|e| panic!("{to}: {e}"));
+        assert!(s.wind.is_some());
+    }
+}
+
+/// Every MMG coefficient must be finite, added masses ≥ 0 (0 allowed), 0 ≤ t_P, w_P0 < 1
+/// and f_α > 0; each error names its block and field.
+#[test]
+fn mmg_block_errors_name_the_field() {
+    let base = include_str!("../../../ships/kvlcc2.toml");
+    let build = |from: &str, to: &str| {
+        assert!(base.contains(from), "{from}");
+        shipdyn::ShipFile::from_toml(&base.replace(from, to), "m")
+            .unwrap()
+            .build("full")
+    };
+    for (from, to, field) in [
+        ("y_vvr = 0.379", "y_vvr = nan", "hull.y_vvr"),
+        ("n_rrr = -0.013", "n_rrr = inf", "hull.n_rrr"),
+        ("mx_prime = 0.022", "mx_prime = -0.001", "hull.mx_prime"),
+        ("jz_prime = 0.011", "jz_prime = -0.011", "hull.jz_prime"),
+        ("c1 = 2.0", "c1 = nan", "propeller.c1"),
+        ("t_p = 0.220", "t_p = 1.0", "propeller.t_p"),
+        ("t_p = 0.220", "t_p = -0.1", "propeller.t_p"),
+        ("w_p0 = 0.40", "w_p0 = 1.0", "propeller.w_p0"),
+        ("kappa = 0.50", "kappa = nan", "rudder.kappa"),
+        ("f_alpha = 2.747", "f_alpha = 0.0", "rudder.f_alpha"),
+        ("f_alpha = 2.747", "f_alpha = -2.0", "rudder.f_alpha"),
+    ] {
+        let e = build(from, to).unwrap_err().to_string();
+        assert!(e.contains(field), "{to}: {e}");
+    }
+    for (from, to) in [
+        ("mx_prime = 0.022", "mx_prime = 0.0"),
+        ("t_p = 0.220", "t_p = 0.0"),
+        ("w_p0 = 0.40", "w_p0 = 0.0"),
+    ] {
+        build(from, to).unwrap_or_else(|e| panic!("{to}: {e}"));
+    }
+}
