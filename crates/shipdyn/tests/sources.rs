@@ -1133,3 +1133,41 @@ fn mmg_block_errors_name_the_field() {
         build(from, to).unwrap_or_else(|e| panic!("{to}: {e}"));
     }
 }
+
+/// All 19 rows of Isherwood's three tables (tests/data/isherwood_1972.csv, transcribed from the
+/// paper's tables as tabulated in Fossen's MSS), each at its own angle: a changed entry or
+/// sign anywhere in the program's table moves C_X, C_Y or C_N at that angle.
+#[test]
+fn isherwood_every_table_row() {
+    let mut rows: Vec<(f64, [f64; 7], [f64; 7], [f64; 6])> = (0..19)
+        .map(|k| (10.0 * k as f64, [0.0; 7], [0.0; 7], [0.0; 6]))
+        .collect();
+    let mut seen = 0;
+    for line in include_str!("data/isherwood_1972.csv").lines() {
+        if line.starts_with('#') || line.trim().is_empty() {
+            continue;
+        }
+        let f: Vec<&str> = line.split(',').collect();
+        let deg: f64 = f[1].parse().unwrap();
+        let k = (deg / 10.0) as usize;
+        assert_eq!(rows[k].0, deg);
+        let vals: Vec<f64> = f[2..].iter().map(|x| x.parse().unwrap()).collect();
+        match f[0] {
+            "A" => rows[k].1.copy_from_slice(&vals),
+            "B" => rows[k].2.copy_from_slice(&vals),
+            "C" => rows[k].3.copy_from_slice(&vals),
+            t => panic!("table {t}"),
+        }
+        seen += 1;
+    }
+    assert_eq!(seen, 3 * 19);
+    let ship = Ship::load("kvlcc2", "full").unwrap();
+    let w = ship.wind.as_ref().unwrap();
+    for (deg, a, b, c) in &rows {
+        let want = isherwood_kvlcc2(a, b, c);
+        let got = w.coefficients(deg.to_radians());
+        for k in 0..3 {
+            close(got[k], want[k], &format!("coefficient {k} at {deg} deg"));
+        }
+    }
+}
