@@ -23,6 +23,30 @@ echo "== cargo check of the fuzz crate"
 cargo check --manifest-path fuzz/Cargo.toml -q
 echo "== cargo test --release"
 cargo test --workspace --release
+echo "== mutants on the lines changed since the previous main commit"
+# cargo-mutants over the lines of the force, limit and formula files (scripts/mutants.sh FILES)
+# that this commit changed; a missed mutant fails CI. The base is MUTANTS_BASE, else HEAD~1
+# when HEAD is on main, else the merge base with main. Costs nothing when none of those files
+# changed; otherwise one incremental release build and test run per mutant, capped by
+# MUTANTS_BUDGET_S (default 600 s; see MUTANTS.md). Skipped, saying why, where cargo-mutants
+# is not installed: installing it (`cargo install --locked cargo-mutants@27.1.0`) takes
+# longer than this step is allowed, so CI machines that want the step preinstall it.
+if ! command -v cargo-mutants >/dev/null; then
+    echo "skipped: cargo-mutants is not on PATH (cargo install --locked cargo-mutants@27.1.0)"
+elif ! git rev-parse -q --verify HEAD~1 >/dev/null; then
+    echo "skipped: no previous commit to compare with"
+else
+    if [[ -n "${MUTANTS_BASE:-}" ]]; then
+        base="$MUTANTS_BASE"
+    elif ! git rev-parse -q --verify main >/dev/null \
+        || git merge-base --is-ancestor HEAD main; then
+        base="$(git rev-parse HEAD~1)"
+    else
+        base="$(git merge-base HEAD main)"
+    fi
+    MUTANTS_PROFILE=release MUTANTS_BUDGET_S="${MUTANTS_BUDGET_S:-600}" \
+        scripts/mutants.sh --in-diff "$base"
+fi
 echo "== python wheel + pytest"
 bash python/ci.sh
 echo "== all tests passed"

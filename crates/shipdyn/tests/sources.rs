@@ -1171,3 +1171,68 @@ fn isherwood_every_table_row() {
         }
     }
 }
+
+/// The solved propeller speed against closed forms far from the design point, and the
+/// propellers that cannot balance: the solver brackets by doubling from n = u/D_P and bisects
+/// to 1e-14 relative, so its answer must match at any scale.
+///
+/// - straight ahead with rudder amidships X_R = 0, so the balance is (1 − t_P) ρ n² D⁴ K_T(J)
+///   = ½ ρ L d U² R'_0 (the quadratic of `self_propulsion_point_is_the_closed_form_root`);
+/// - a constant K_T = k0 gives n = √(½ L d U² R'_0 / ((1 − t_P) D⁴ k0)) in closed form;
+/// - a hull without resistance (R'_0 = 0) needs the propeller at zero thrust, K_T(J) = 0.
+#[test]
+fn rps_for_speed_far_from_the_design_point() {
+    use shipdyn::environment::Conditions;
+    use shipdyn::propulsion::rps_for_speed;
+    let calm = Conditions::default();
+    let (k0, k1, k2, tp, r0, wp0) = (0.2931, -0.2753, -0.1385, 0.220, 0.022, 0.40);
+    let closed = |l: f64, d: f64, dp: f64, u: f64| {
+        let ua = u * (1.0 - wp0);
+        let a = k0 * dp.powi(4);
+        let b = k1 * ua * dp.powi(3);
+        let c = k2 * ua * ua * dp * dp - 0.5 * l * d * u * u * r0 / (1.0 - tp);
+        (-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a)
+    };
+    let full = Ship::load("kvlcc2", "full").unwrap();
+    let model = Ship::load("kvlcc2", "model").unwrap();
+    // Crawling (1 mm/s, n ≈ 2e-4 rps: the tolerance must be relative, not absolute), and
+    // model speeds including 0.864 m/s = 4 D_P per second.
+    let n = rps_for_speed(&full, 0.001, &calm, 0.0).unwrap();
+    close(n, closed(320.0, 20.8, 9.86, 0.001), "full scale at 1 mm/s");
+    assert_eq!(0.864f64 % 0.216, 0.0);
+    for u in [0.3, 0.864, 1.179, 2.0] {
+        let n = rps_for_speed(&model, u, &calm, 0.0).unwrap();
+        close(n, closed(7.0, 0.46, 0.216, u), &format!("model at {u} m/s"));
+    }
+    let variant = |from: &str, to: &str| {
+        let text = include_str!("../../../ships/kvlcc2.toml");
+        assert!(text.contains(from));
+        shipdyn::ShipFile::from_toml(&text.replace(from, to), "variant")
+            .unwrap()
+            .build("full")
+            .unwrap()
+    };
+    let u = 15.5 * 1852.0 / 3600.0;
+    // A weak propeller (K_T = 1e-5): about 250 rps, 300 times the first guess.
+    let weak = variant("k_t = [0.2931, -0.2753, -0.1385]", "k_t = [1e-5, 0.0, 0.0]");
+    let want = (0.5 * 320.0 * 20.8 * u * u * r0 / ((1.0 - tp) * 9.86f64.powi(4) * 1e-5)).sqrt();
+    assert!(want > 200.0, "{want}");
+    close(
+        rps_for_speed(&weak, u, &calm, 0.0).unwrap(),
+        want,
+        "weak propeller",
+    );
+    // No resistance: the propeller turns at the J where K_T = 0.
+    let free = variant("r0_prime = 0.022", "r0_prime = 0.0");
+    let j0 = (-k1 - (k1 * k1 - 4.0 * k2 * k0).sqrt()) / (2.0 * k2);
+    assert!(j0 > 0.7 && j0 < 0.8, "{j0}");
+    close(
+        rps_for_speed(&free, u, &calm, 0.0).unwrap(),
+        u * (1.0 - wp0) / (j0 * 9.86),
+        "zero-thrust rps of a hull without resistance",
+    );
+    // A propeller without thrust (K_T ≡ 0): no balance, an error, not an overflowed n.
+    let dead = variant("k_t = [0.2931, -0.2753, -0.1385]", "k_t = [0.0, 0.0, 0.0]");
+    let e = rps_for_speed(&dead, u, &calm, 0.0).unwrap_err();
+    assert!(e.to_string().contains("no propeller speed balances"), "{e}");
+}
