@@ -853,7 +853,7 @@ fn mmg_rudder_is_eqs_23_to_46_with_the_paper_set() {
 /// A1 3.97, A2 −0.175, A3 0.126, A5 1.81; B0 0.125, B2 0.046, B3 −0.012; C0 0.0851,
 /// C2 −0.0122, C3 0.0025, C5 −0.220) and at 0° and 180° (C_Y = C_N = 0 by symmetry; the end
 /// rows of the table).
-const ROW_170: (f64, [f64; 7], [f64; 7], [f64; 6]) = (
+const ROW_170: Row = (
     170.0,
     [-2.707, 3.97, -0.175, 0.126, 0.0, 1.81, 0.0],
     [0.125, 0.0, 0.046, -0.012, 0.0, 0.0, 0.0],
@@ -1139,7 +1139,7 @@ fn mmg_block_errors_name_the_field() {
 /// sign anywhere in the program's table moves C_X, C_Y or C_N at that angle.
 #[test]
 fn isherwood_every_table_row() {
-    let mut rows: Vec<(f64, [f64; 7], [f64; 7], [f64; 6])> = (0..19)
+    let mut rows: Vec<Row> = (0..19)
         .map(|k| (10.0 * k as f64, [0.0; 7], [0.0; 7], [0.0; 6]))
         .collect();
     let mut seen = 0;
