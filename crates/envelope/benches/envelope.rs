@@ -7,7 +7,6 @@
 use std::path::Path;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use envelope::Envelope;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -15,7 +14,7 @@ fn bench(c: &mut Criterion) {
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/envelope_small.toml"
     ));
-    let env = Envelope::load(path).expect("test envelope");
+    let env = envelope::load::load(path).expect("test envelope");
     let line = env.lines()[0];
     let mut g = c.benchmark_group("envelope");
     g.sample_size(10);

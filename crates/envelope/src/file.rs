@@ -19,6 +19,9 @@ pub struct EnvelopeFile {
     pub method: Option<String>,
     /// Objective evaluations per point (default: the base's `optimizer.max_evals`).
     pub max_evals: Option<usize>,
+    /// Objective evaluations per point of the quick budget (`shiproute envelope --quick`,
+    /// Python `quick=True`; default: the base's `optimizer.quick_max_evals`).
+    pub quick_max_evals: Option<usize>,
     /// Rudder orders lie within ± this \[deg\].
     pub rudder_max_deg: f64,
     /// `bisection` (default: the limiting wind of every line by bisection) or `grid` (every

@@ -21,13 +21,15 @@
 //! deterministic seeded search, so results are bit-identical for any thread count.
 
 pub mod file;
+pub mod load;
 pub mod plot;
 pub mod waves;
 
 use std::path::{Path, PathBuf};
 
 use passage::{CaseDef, MethodKind, Scenario, ScenarioError};
-use serde::Serialize;
+use front::source::quoted;
+use serde::{Deserialize, Serialize};
 use shipdyn::environment::Conditions;
 use waterway::Pose;
 
@@ -38,20 +40,12 @@ use waves::WaveRule;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum EnvelopeError {
-    /// A file could not be read or written.
+    /// An output file could not be written.
     #[error("{file}: {message}")]
     Io {
         /// File.
         file: String,
         /// OS message.
-        message: String,
-    },
-    /// Not valid TOML/JSON for the schema.
-    #[error("{file}: {message}")]
-    Parse {
-        /// File.
-        file: String,
-        /// Parser message with line and column.
         message: String,
     },
     /// A value is out of range or inconsistent.
@@ -61,22 +55,59 @@ pub enum EnvelopeError {
         file: String,
         /// Dotted field name.
         field: String,
-        /// Offending value.
+        /// Offending value, as written (strings quoted).
         value: String,
         /// What was expected.
         reason: String,
+        /// Names the value may have meant (for "did you mean").
+        candidates: Vec<String>,
     },
-    /// The base scenario (or a ship of the axis) was rejected.
+    /// An error already placed in the file it is about (the base scenario, a ship file).
+    #[error("{0}")]
+    Located(front::Error),
+    /// A point's search failed.
     #[error("{0}")]
     Scenario(#[from] ScenarioError),
+    /// A point's best cost is not a finite number (the ship left the model's range): the
+    /// sweep failed, it is never reported as a result.
+    #[error("point {point}: the best cost is {cost}, not a finite number: the run failed")]
+    NotFinite {
+        /// The point's case name.
+        point: String,
+        /// The cost.
+        cost: f64,
+    },
+    /// Task outputs handed to [`Envelope::gather`] that are not the envelope's tasks.
+    #[error("{0}")]
+    Gather(String),
 }
 
-/// Highest wind speed an envelope may sweep \[kn\] (hurricane force is 64 kn).
-pub const MAX_WIND_KN: f64 = 100.0;
-/// Highest current \[kn\] (the Bosporus surface current rarely exceeds 7 kn).
-pub const MAX_CURRENT_KN: f64 = 15.0;
-/// Highest significant wave height \[m\].
-pub const MAX_HS_M: f64 = 20.0;
+impl From<EnvelopeError> for front::Error {
+    /// Input errors (exit 2, `InputError`) for what the user wrote, run failures (exit 1,
+    /// `SimulationError`) for a point that failed or a file that could not be written.
+    fn from(e: EnvelopeError) -> front::Error {
+        match e {
+            EnvelopeError::Located(e) => e,
+            EnvelopeError::Invalid { .. } => front::Error::input(e.to_string()),
+            EnvelopeError::Gather(m) => front::Error::input(m),
+            EnvelopeError::Scenario(ScenarioError::Ship { ref source, .. })
+                if !source.is_run_failure() =>
+            {
+                front::Error::input(e.to_string())
+            }
+            other => front::Error::run(other.to_string()),
+        }
+    }
+}
+
+/// Highest wind speed an envelope may sweep \[kn\]: the boundary's range of every wind
+/// (`front::conditions`).
+pub const MAX_WIND_KN: f64 = front::conditions::MAX_WIND_KN;
+/// Highest current \[kn\] (the boundary's range; the Bosporus surface current rarely
+/// exceeds 7 kn).
+pub const MAX_CURRENT_KN: f64 = front::conditions::MAX_CURRENT_KN;
+/// Highest significant wave height \[m\] (the boundary's range).
+pub const MAX_HS_M: f64 = front::conditions::MAX_WAVE_HS_M;
 /// Most grid points on one line.
 pub const MAX_GRID: usize = 10_001;
 
@@ -135,8 +166,29 @@ pub struct Line {
     pub direction: usize,
 }
 
+/// One unit of work of a sweep ([`Envelope::tasks`]): a whole line, or one grid wind of it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Task {
+    /// Index into [`Envelope::lines`].
+    pub line: usize,
+    /// Index into [`Envelope::wind_grid_kn`] (grid mode); `None`: the line's bisection.
+    pub wind: Option<usize>,
+}
+
+/// What one task returns ([`Envelope::run_task`]); [`Envelope::gather`] assembles the sweep
+/// from them. Serialisable, so that a task can run in another process (Dask).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct TaskOutput {
+    /// The task's index.
+    pub task: usize,
+    /// A bisection task's line.
+    pub line: Option<LineResult>,
+    /// The task's points, wind ascending.
+    pub points: Vec<PointResult>,
+}
+
 /// Outcome of one point (one optimisation).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct PointResult {
     /// Ship.
     pub ship: String,
@@ -174,7 +226,7 @@ pub struct PointResult {
 }
 
 /// The boundary of one line.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct LineResult {
     /// Ship.
     pub ship: String,
@@ -234,39 +286,8 @@ impl EnvelopeResult {
 }
 
 impl Envelope {
-    /// Loads an envelope TOML file; relative paths inside are relative to its folder.
-    pub fn load(path: &Path) -> Result<Envelope, EnvelopeError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| EnvelopeError::Io {
-            file: file.clone(),
-            message: format!("cannot read: {e}"),
-        })?;
-        let base = path
-            .parent()
-            .map(Path::to_path_buf)
-            .unwrap_or_else(|| PathBuf::from("."));
-        Envelope::from_toml_str(&text, &file, &base)
-    }
-
-    /// Parses TOML text; `file` names it in errors, `base` resolves relative paths.
-    pub fn from_toml_str(text: &str, file: &str, base: &Path) -> Result<Envelope, EnvelopeError> {
-        let raw: EnvelopeFile = toml::from_str(text).map_err(|e| EnvelopeError::Parse {
-            file: file.into(),
-            message: e.to_string().trim_end().replace('\n', " | "),
-        })?;
-        Envelope::from_file(raw, file, base)
-    }
-
-    /// Parses JSON text with the same schema.
-    pub fn from_json_str(text: &str, file: &str, base: &Path) -> Result<Envelope, EnvelopeError> {
-        let raw: EnvelopeFile = serde_json::from_str(text).map_err(|e| EnvelopeError::Parse {
-            file: file.into(),
-            message: e.to_string(),
-        })?;
-        Envelope::from_file(raw, file, base)
-    }
-
-    /// Validates a raw file.
+    /// Validates a parsed file (`file` names it in errors, `base` resolves its relative
+    /// paths); reading and parsing are [`load`]'s, which also places the errors in the file.
     pub fn from_file(
         raw: EnvelopeFile,
         file: &str,
@@ -278,7 +299,24 @@ impl Envelope {
                 field: field.into(),
                 value: value.to_string(),
                 reason: reason.into(),
+                candidates: Vec::new(),
             };
+        let with = |e: EnvelopeError, names: &[&str]| match e {
+            EnvelopeError::Invalid {
+                file,
+                field,
+                value,
+                reason,
+                ..
+            } => EnvelopeError::Invalid {
+                file,
+                field,
+                value,
+                reason,
+                candidates: names.iter().map(|s| s.to_string()).collect(),
+            },
+            e => e,
+        };
         let resolve = |p: &str| {
             let pb = PathBuf::from(p);
             if pb.is_absolute() {
@@ -301,7 +339,7 @@ impl Envelope {
                 if !(x.is_finite() && *x >= lo && *x <= hi) {
                     return Err(bad(
                         &format!("{field}[{i}]"),
-                        x,
+                        &front::source::short_number(*x),
                         &format!("expected {what} in {lo}..={hi}"),
                     ));
                 }
@@ -389,14 +427,23 @@ impl Envelope {
         let bisection = match raw.mode.as_str() {
             "bisection" => true,
             "grid" => false,
-            other => return Err(bad("mode", &other, "expected \"bisection\" or \"grid\"")),
+            other => {
+                return Err(with(
+                    bad("mode", &quoted(other), "expected \"bisection\" or \"grid\""),
+                    &["bisection", "grid"],
+                ))
+            }
         };
         let waves = match raw.waves.rule.as_str() {
             "none" => WaveRule::None,
             "fully-developed" => WaveRule::FullyDeveloped,
             "fixed" => {
                 let h = raw.waves.hs_m.ok_or_else(|| {
-                    bad("waves.hs_m", &"(missing)", "rule \"fixed\" needs hs_m [m]")
+                    bad(
+                        "waves.rule",
+                        &quoted("fixed"),
+                        "rule \"fixed\" needs waves.hs_m [m]",
+                    )
                 })?;
                 if !(h.is_finite() && (0.0..=MAX_HS_M).contains(&h)) {
                     return Err(bad(
@@ -410,9 +457,9 @@ impl Envelope {
             "fetch-limited" => {
                 let f = raw.waves.fetch_km.ok_or_else(|| {
                     bad(
-                        "waves.fetch_km",
-                        &"(missing)",
-                        "rule \"fetch-limited\" needs fetch_km [km]",
+                        "waves.rule",
+                        &quoted("fetch-limited"),
+                        "rule \"fetch-limited\" needs waves.fetch_km [km]",
                     )
                 })?;
                 if !(f.is_finite() && f > 0.0 && f <= 5000.0) {
@@ -425,10 +472,13 @@ impl Envelope {
                 WaveRule::FetchLimited(f * 1000.0)
             }
             other => {
-                return Err(bad(
-                    "waves.rule",
-                    &other,
-                    "expected \"fetch-limited\", \"fully-developed\", \"fixed\" or \"none\"",
+                return Err(with(
+                    bad(
+                        "waves.rule",
+                        &quoted(other),
+                        "expected \"fetch-limited\", \"fully-developed\", \"fixed\" or \"none\"",
+                    ),
+                    &["fetch-limited", "fully-developed", "fixed", "none"],
                 ))
             }
         };
@@ -436,7 +486,7 @@ impl Envelope {
         if hs_top > MAX_HS_M {
             return Err(bad(
                 "waves.rule",
-                &raw.waves.rule,
+                &quoted(&raw.waves.rule),
                 &format!(
                     "gives {hs_top:.1} m at axes.wind_kn.max = {} kn (at most {MAX_HS_M} m)",
                     w.max
@@ -453,12 +503,31 @@ impl Envelope {
 
         // The base scenario, then one copy per ship.
         let base_path = resolve(&raw.base);
-        let mut base_sc = Scenario::load(&base_path)?;
+        if let Some(problem) = front::source::file_problem(&base_path) {
+            return Err(bad(
+                "base",
+                &quoted(&raw.base),
+                &format!("expected a passage scenario TOML: {problem}"),
+            ));
+        }
+        let mut base_sc = passage::load::load(&base_path)
+            .map_err(EnvelopeError::Located)?
+            .scenario;
         if let Some(m) = raw.max_evals {
             if m == 0 {
                 return Err(bad("max_evals", &0, "expected at least 1 evaluation"));
             }
             base_sc.raw.optimizer.max_evals = m;
+        }
+        if let Some(q) = raw.quick_max_evals {
+            if q == 0 {
+                return Err(bad(
+                    "quick_max_evals",
+                    &0,
+                    "expected at least 1 evaluation",
+                ));
+            }
+            base_sc.raw.optimizer.quick_max_evals = q;
         }
         let method = match raw.method.as_deref() {
             None => base_sc.methods[0],
@@ -466,24 +535,31 @@ impl Envelope {
             Some("hooke-jeeves") => MethodKind::HookeJeeves,
             Some("powell") => MethodKind::Powell,
             Some(other) => {
-                return Err(bad(
-                    "method",
-                    &other,
-                    "expected \"portfolio\", \"hooke-jeeves\" or \"powell\"",
+                return Err(with(
+                    bad(
+                        "method",
+                        &quoted(other),
+                        "expected \"portfolio\", \"hooke-jeeves\" or \"powell\"",
+                    ),
+                    &["portfolio", "hooke-jeeves", "powell"],
                 ))
             }
         };
+        front::safe_name("name", &raw.name).map_err(|f| bad(&f.field, &f.value, &f.reason))?;
         for (i, p) in a.passages.iter().enumerate() {
             if !base_sc.passages.iter().any(|d| &d.key == p) {
-                let keys: Vec<_> = base_sc.passages.iter().map(|d| d.key.clone()).collect();
-                return Err(bad(
-                    &format!("axes.passages[{i}]"),
-                    p,
-                    &format!(
-                        "no such passage in {} (have: {})",
-                        raw.base,
-                        keys.join(", ")
+                let keys: Vec<&str> = base_sc.passages.iter().map(|d| d.key.as_str()).collect();
+                return Err(with(
+                    bad(
+                        &format!("axes.passages[{i}]"),
+                        &quoted(p),
+                        &format!(
+                            "no such passage in {} (have: {})",
+                            raw.base,
+                            keys.join(", ")
+                        ),
                     ),
+                    &keys,
                 ));
             }
         }
@@ -500,15 +576,32 @@ impl Envelope {
         }
         for (i, s) in a.ships.iter().enumerate() {
             let mut r = base_sc.raw.clone();
-            // A path is relative to the envelope file; built-in names pass through.
-            let p = resolve(s);
-            r.ship.name = if p.exists() {
-                p.display().to_string()
-            } else {
-                s.clone()
+            // The boundary's one ship rule: a built-in name, else a path relative to the
+            // envelope file; the ship file's own errors are placed in that file.
+            let field = format!("axes.ships[{i}]");
+            r.ship.name = match front::ship::resolve(s, base) {
+                Some(front::ship::ShipRef::File(p)) => p.display().to_string(),
+                Some(front::ship::ShipRef::BuiltIn(n)) => n,
+                None => {
+                    let names = front::ship::built_in_names();
+                    return Err(with(
+                        bad(
+                            &field,
+                            &quoted(s),
+                            &format!(
+                                "not a built-in ship ({}) and no such file ({})",
+                                names.join(", "),
+                                front::ship::joined(base, s).display()
+                            ),
+                        ),
+                        &names,
+                    ));
+                }
             };
-            let mut sc = Scenario::from_file(r, &base_sc.file, &base_dir)
-                .map_err(|e| bad(&format!("axes.ships[{i}]"), s, &e.to_string()))?;
+            let mut sc = Scenario::from_file(r, &base_sc.file, &base_dir).map_err(|e| match e {
+                ScenarioError::Located(e) => EnvelopeError::Located(e),
+                e => bad(&field, &quoted(s), &e.to_string()),
+            })?;
             sc.raw.optimizer.max_evals = base_sc.raw.optimizer.max_evals;
             ships.push(ShipAxis {
                 name: s.clone(),
@@ -575,6 +668,7 @@ impl Envelope {
                     field: "axes".into(),
                     value: format!("wind {wind_kn} kn from {dir}, current {cur} kn"),
                     reason: e.to_string(),
+                    candidates: Vec::new(),
                 },
             )?;
         let passage = self.passages[line.passage].clone();
@@ -595,6 +689,12 @@ impl Envelope {
         let sc = &self.ships[line.ship].scenario;
         let case = self.case(line, wind_kn)?;
         let run = sc.run_case(&case, self.method)?;
+        if !run.result.cost.is_finite() {
+            return Err(EnvelopeError::NotFinite {
+                point: case.name,
+                cost: run.result.cost,
+            });
+        }
         let p = sc.passage(&case);
         let poly = p.lane.polygon();
         let tr = &run.record.trajectory;
@@ -723,41 +823,96 @@ impl Envelope {
         Ok((lr, points))
     }
 
-    /// The sweep on the current rayon pool.
-    pub fn run(&self) -> Result<EnvelopeResult, EnvelopeError> {
-        self.run_with_progress(&|| {})
+    /// The sweep with the quick budget (`quick_max_evals` of the envelope, else of the base
+    /// scenario, instead of `max_evals`), for CI and smoke tests.
+    pub fn quick(mut self) -> Envelope {
+        for s in &mut self.ships {
+            s.scenario.raw.optimizer.max_evals = s.scenario.raw.optimizer.quick_max_evals;
+        }
+        self
     }
 
-    /// Like [`Envelope::run`], calling `done()` after every point (from worker threads).
-    pub fn run_with_progress(
-        &self,
-        done: &(dyn Fn() + Sync),
-    ) -> Result<EnvelopeResult, EnvelopeError> {
-        use rayon::prelude::*;
-        let lines = self.lines();
-        let out: Vec<Result<(LineResult, Vec<PointResult>), EnvelopeError>> = if self.bisection {
-            lines.par_iter().map(|l| self.run_line(l, done)).collect()
+    /// The units of work of the sweep, in order: one per line in bisection mode (its points
+    /// depend on each other), one per (line, grid wind) in grid mode.
+    pub fn tasks(&self) -> Vec<Task> {
+        let lines = self.lines().len();
+        if self.bisection {
+            (0..lines).map(|line| Task { line, wind: None }).collect()
         } else {
-            // Grid: every point is independent, so spread the points, not the lines.
-            let pts: Vec<Result<PointResult, EnvelopeError>> = lines
-                .par_iter()
-                .flat_map_iter(|l| self.wind_grid_kn.iter().map(move |&w| (*l, w)))
-                .map(|(l, w)| {
-                    let r = self.point(&l, w);
-                    done();
-                    r
-                })
-                .collect();
-            let mut it = pts.into_iter();
             let g = self.wind_grid_kn.len();
-            lines
-                .iter()
-                .map(|l| {
-                    let chunk: Vec<PointResult> = it.by_ref().take(g).collect::<Result<_, _>>()?;
-                    Ok((self.grid_line(l, &chunk), chunk))
+            (0..lines * g)
+                .map(|k| Task {
+                    line: k / g,
+                    wind: Some(k % g),
                 })
                 .collect()
+        }
+    }
+
+    /// Runs task `k` of [`Envelope::tasks`] (on the current thread and rayon pool), calling
+    /// `done()` after every point. The output depends on nothing but the envelope and `k`:
+    /// a task run in another process or on another host gives the same bits.
+    pub fn run_task(
+        &self,
+        k: usize,
+        done: &(dyn Fn() + Sync),
+    ) -> Result<TaskOutput, EnvelopeError> {
+        let tasks = self.tasks();
+        let Some(t) = tasks.get(k) else {
+            return Err(EnvelopeError::Gather(format!(
+                "{}: invalid task = {k}: expected 0 <= task < {}",
+                self.file,
+                tasks.len()
+            )));
         };
+        let line = self.lines()[t.line];
+        match t.wind {
+            None => {
+                let (l, points) = self.run_line(&line, done)?;
+                Ok(TaskOutput {
+                    task: k,
+                    line: Some(l),
+                    points,
+                })
+            }
+            Some(i) => {
+                let p = self.point(&line, self.wind_grid_kn[i])?;
+                done();
+                Ok(TaskOutput {
+                    task: k,
+                    line: None,
+                    points: vec![p],
+                })
+            }
+        }
+    }
+
+    /// The sweep from the outputs of every task (in any order, each exactly once), as
+    /// [`Envelope::run`] assembles it.
+    pub fn gather(&self, mut outputs: Vec<TaskOutput>) -> Result<EnvelopeResult, EnvelopeError> {
+        let tasks = self.tasks();
+        outputs.sort_by_key(|o| o.task);
+        let bad = |what: String| {
+            EnvelopeError::Gather(format!(
+                "{}: task outputs do not match the envelope's {} tasks: {what}",
+                self.file,
+                tasks.len()
+            ))
+        };
+        if outputs.len() != tasks.len() {
+            return Err(bad(format!("got {} outputs", outputs.len())));
+        }
+        for (k, (o, t)) in outputs.iter().zip(&tasks).enumerate() {
+            let ok = o.task == k
+                && match t.wind {
+                    None => o.line.is_some(),
+                    Some(_) => o.line.is_none() && o.points.len() == 1,
+                };
+            if !ok {
+                return Err(bad(format!("output {k} is not task {k}")));
+            }
+        }
+        let lines = self.lines();
         let mut res = EnvelopeResult {
             name: self.raw.name.clone(),
             mode: if self.bisection { "bisection" } else { "grid" }.into(),
@@ -772,14 +927,61 @@ impl Envelope {
             evaluated_points: 0,
             objective_evaluations: 0,
         };
-        for r in out {
-            let (l, p) = r?;
-            res.lines.push(l);
-            res.points.extend(p);
+        if self.bisection {
+            for o in outputs {
+                res.lines.extend(o.line);
+                res.points.extend(o.points);
+            }
+        } else {
+            let g = self.wind_grid_kn.len();
+            let mut it = outputs.into_iter().flat_map(|o| o.points);
+            for l in &lines {
+                let chunk: Vec<PointResult> = it.by_ref().take(g).collect();
+                res.lines.push(self.grid_line(l, &chunk));
+                res.points.extend(chunk);
+            }
         }
         res.evaluated_points = res.points.len();
         res.objective_evaluations = res.points.iter().map(|p| p.evaluations).sum();
         Ok(res)
+    }
+
+    /// The sweep on the current rayon pool.
+    pub fn run(&self) -> Result<EnvelopeResult, EnvelopeError> {
+        self.run_with_progress(&|| {})
+    }
+
+    /// Like [`Envelope::run`], calling `done()` after every point (from worker threads):
+    /// every task of [`Envelope::tasks`] in parallel, then [`Envelope::gather`].
+    pub fn run_with_progress(
+        &self,
+        done: &(dyn Fn() + Sync),
+    ) -> Result<EnvelopeResult, EnvelopeError> {
+        use rayon::prelude::*;
+        let n = self.tasks().len();
+        let outputs: Vec<TaskOutput> = (0..n)
+            .into_par_iter()
+            .map(|k| self.run_task(k, done))
+            .collect::<Result<_, _>>()?;
+        self.gather(outputs)
+    }
+
+    /// Most points the sweep evaluates (all of them in grid mode; in bisection mode
+    /// 1 + the scan or 1, + ⌈log₂⌉ of the bracket per line), for a progress bar.
+    pub fn max_points(&self) -> usize {
+        let lines = self.lines().len();
+        let g = self.wind_grid_kn.len();
+        if !self.bisection {
+            return lines * g;
+        }
+        let n = g - 1;
+        let log2 = |m: usize| (usize::BITS - m.saturating_sub(1).leading_zeros()) as usize;
+        let per_line = if self.scan_steps > 0 {
+            1 + n.div_ceil(self.scan_steps) + log2(self.scan_steps)
+        } else {
+            2 + log2(n)
+        };
+        lines * per_line.min(g)
     }
 
     fn grid_line(&self, line: &Line, pts: &[PointResult]) -> LineResult {
@@ -838,35 +1040,36 @@ fn csv_field(s: &str) -> String {
 }
 
 /// Writes `envelope.json`, `envelope.csv` and one polar SVG per (ship, passage, current)
-/// into `dir` (created if needed). Each file is written to a temporary name and renamed, so
-/// none is left half-written. Returns the paths written.
+/// into `dir` (created if needed). Each file is written to a temporary name and renamed
+/// (`recording::atomic`, whose temporaries a Ctrl-C handler removes), so none is left
+/// half-written. Returns the paths written.
 pub fn write_outputs(
     res: &EnvelopeResult,
     dir: &Path,
     wind_max_kn: f64,
 ) -> Result<Vec<PathBuf>, EnvelopeError> {
-    let io = |p: &Path, e: std::io::Error| EnvelopeError::Io {
-        file: p.display().to_string(),
+    std::fs::create_dir_all(dir).map_err(|e| EnvelopeError::Io {
+        file: dir.display().to_string(),
         message: e.to_string(),
-    };
-    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+    })?;
     let json = serde_json::to_string_pretty(res).map_err(|e| EnvelopeError::Io {
         file: "envelope.json".into(),
         message: e.to_string(),
     })?;
     let mut files = vec![
-        ("envelope.json".to_string(), json),
-        ("envelope.csv".to_string(), csv(res)),
+        ("envelope.json".to_string(), json.into_bytes()),
+        ("envelope.csv".to_string(), csv(res).into_bytes()),
     ];
     for (name, svg) in plot::polar_svgs(res, wind_max_kn) {
-        files.push((name, svg));
+        files.push((name, svg.into_bytes()));
     }
     let mut out = Vec::new();
-    for (name, text) in files {
+    for (name, bytes) in files {
         let path = dir.join(&name);
-        let tmp = dir.join(format!(".{name}.tmp"));
-        std::fs::write(&tmp, text).map_err(|e| io(&tmp, e))?;
-        std::fs::rename(&tmp, &path).map_err(|e| io(&path, e))?;
+        recording::atomic::write_atomic(&path, &bytes).map_err(|e| EnvelopeError::Io {
+            file: path.display().to_string(),
+            message: format!("{e:#}"),
+        })?;
         out.push(path);
     }
     Ok(out)

@@ -3,7 +3,8 @@
 
 use std::path::Path;
 
-use envelope::{Envelope, EnvelopeError};
+use envelope::Envelope;
+use front::Source;
 
 const SMALL: &str = include_str!("data/envelope_small.toml");
 
@@ -11,25 +12,41 @@ fn data() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data"))
 }
 
-fn small_with(edit: &[(&str, &str)]) -> Result<Envelope, EnvelopeError> {
+fn small_with(edit: &[(&str, &str)]) -> Result<Envelope, front::Error> {
     let mut text = SMALL.to_string();
     for (from, to) in edit {
         assert!(text.contains(from), "{from}");
         text = text.replacen(from, to, 1);
     }
-    Envelope::from_toml_str(&text, "envelope_small.toml", data())
+    envelope::load::from_source(&Source::new("envelope_small.toml", text), data())
 }
 
-fn invalid_field(r: Result<Envelope, EnvelopeError>) -> String {
-    match r {
-        Err(EnvelopeError::Invalid { field, .. }) => field,
-        other => panic!("expected an invalid field, got {other:?}"),
-    }
+/// The field a located input error names: `envelope_small.toml:LINE:COL: invalid FIELD = ...`.
+fn invalid_field(r: Result<Envelope, front::Error>) -> String {
+    let e = match r {
+        Err(e) => e,
+        Ok(_) => panic!("expected an invalid field, got an envelope"),
+    };
+    assert_eq!(e.kind, front::Kind::Input, "{e}");
+    assert_eq!(e.exit_code(), 2);
+    let rest = e
+        .message
+        .strip_prefix("envelope_small.toml:")
+        .unwrap_or_else(|| panic!("not located in the file: {e}"));
+    let (line, rest) = rest.split_once(':').unwrap();
+    let (col, rest) = rest.split_once(':').unwrap();
+    assert!(line.parse::<usize>().is_ok() && col.parse::<usize>().is_ok(), "{e}");
+    let field = rest
+        .strip_prefix(" invalid ")
+        .and_then(|r| r.split_once(" = "))
+        .unwrap_or_else(|| panic!("names no field: {e}"))
+        .0;
+    field.to_string()
 }
 
 #[test]
 fn bundled_envelope_loads() {
-    let env = Envelope::load(Path::new(concat!(
+    let env = envelope::load::load(Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../scenarios/bosporus_envelope.toml"
     )))
@@ -91,10 +108,10 @@ fn bad_axes_name_the_field() {
             "axes.passages[0]",
         ),
         (&[("hs_m = 1.0", "hs_m = 50.0")], "waves.hs_m"),
-        (&[("hs_m = 1.0", "fetch_km = 10.0")], "waves.hs_m"),
+        (&[("hs_m = 1.0", "fetch_km = 10.0")], "waves.rule"),
         (
             &[("rule = \"fixed\"", "rule = \"fetch-limited\"")],
-            "waves.fetch_km",
+            "waves.rule",
         ),
         (
             &[
@@ -130,16 +147,52 @@ fn bad_axes_name_the_field() {
     for (edit, field) in cases {
         assert_eq!(invalid_field(small_with(edit)), *field, "{edit:?}");
     }
-    // An unknown key is a parse error naming it.
-    match small_with(&[("tolerance_kn = 5.0", "tolerance = 5.0")]) {
-        Err(EnvelopeError::Parse { message, .. }) => assert!(message.contains("tolerance")),
-        other => panic!("{other:?}"),
-    }
-    // A missing base names the file.
-    match small_with(&[("base = \"../../../passage", "base = \"../nowhere")]) {
-        Err(e) => assert!(e.to_string().contains("nowhere"), "{e}"),
-        Ok(_) => panic!("loaded a missing base"),
-    }
+    // A misspelt value gets a suggestion from the allowed names.
+    let e = small_with(&[("mode = \"bisection\"", "mode = \"bisectoin\"")])
+        .err()
+        .unwrap();
+    assert!(e.message.ends_with("did you mean `bisection`?"), "{e}");
+    let e = small_with(&[("passages = [\"N\"]", "passages = [\"n\"]")])
+        .err()
+        .unwrap();
+    assert!(e.message.contains("did you mean `N`?"), "{e}");
+    // An unknown key is a located parse error naming it, with serde's own suggestion.
+    let e = small_with(&[("tolerance_kn = 5.0", "tolerance = 5.0")])
+        .err()
+        .unwrap();
+    assert!(
+        e.message.starts_with("envelope_small.toml:10:1: ")
+            && e.message.contains("unknown field `tolerance`")
+            && e.message.contains("did you mean `tolerance_kn`?"),
+        "{e}"
+    );
+    // A missing base names the field and the file.
+    let e = small_with(&[("base = \"../../../passage", "base = \"../nowhere")])
+        .err()
+        .unwrap();
+    assert!(
+        e.message.contains("invalid base = \"../nowhere") && e.message.contains("no such file"),
+        "{e}"
+    );
+    // An error inside the base scenario is placed in the base file.
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string(data().join("../../../passage/tests/data/bosporus_small.toml"))
+        .unwrap()
+        .replacen("[ship]", "[ship]\nspeed_kn = -1.0", 1);
+    std::fs::write(dir.path().join("base.toml"), base).unwrap();
+    let text = SMALL.replace("../../../passage/tests/data/bosporus_small.toml", "base.toml");
+    let e = envelope::load::from_source(&Source::new("env.toml", text), dir.path())
+        .err()
+        .unwrap();
+    assert!(e.message.contains("base.toml:") && e.message.contains("ship.speed_kn"), "{e}");
+    // An unknown ship on the axis names the axis element, with the built-in names.
+    assert_eq!(
+        invalid_field(small_with(&[(
+            "[axes]",
+            "[axes]\nships = [\"kvlcc2\", \"kvlc2\"]"
+        )])),
+        "axes.ships[1]"
+    );
 }
 
 /// Same point, same result: the envelope point at Table 2's moderate condition (20 kn from SW,
@@ -176,7 +229,7 @@ fn point_at_a_table_2_condition_is_the_matrix_row() {
 }
 
 fn bisect_case() -> Envelope {
-    Envelope::load(&data().join("envelope_bisect.toml")).unwrap()
+    envelope::load::load(&data().join("envelope_bisect.toml")).unwrap()
 }
 
 fn pool(n: usize) -> rayon::ThreadPool {
@@ -331,24 +384,58 @@ fn outputs_are_written_whole() {
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 3);
 }
 
-/// The JSON form of the schema (what the Python front end will pass) gives the same envelope.
+/// A TOML value (what the Python front end passes for a dict) gives the same envelope, its
+/// errors naming the field without a line.
 #[test]
-fn json_schema_matches_toml() {
+fn value_schema_matches_toml() {
     let t = small_with(&[]).unwrap();
     let v: toml::Value = toml::from_str(SMALL).unwrap();
-    let json = serde_json::to_string(&v).unwrap();
-    let j = Envelope::from_json_str(&json, "envelope_small.json", data()).unwrap();
+    let j = envelope::load::from_value(v.clone(), "<dict>", data()).unwrap();
     assert_eq!(j.wind_grid_kn, t.wind_grid_kn);
     assert_eq!(j.wind_from_deg, t.wind_from_deg);
     assert_eq!(j.currents_kn, t.currents_kn);
     assert_eq!(j.waves, t.waves);
     assert_eq!(j.method, t.method);
     assert_eq!(j.lines(), t.lines());
-    // JSON errors name the field too.
-    let bad = json.replace("\"current_kn\":[3.0]", "\"current_kn\":[-3.0]");
-    assert_ne!(bad, json);
-    match Envelope::from_json_str(&bad, "envelope_small.json", data()) {
-        Err(EnvelopeError::Invalid { field, .. }) => assert_eq!(field, "axes.current_kn[0]"),
-        other => panic!("{other:?}"),
+    let mut bad = v;
+    bad["axes"]["current_kn"] = toml::Value::Array(vec![toml::Value::Float(-3.0)]);
+    let e = envelope::load::from_value(bad, "<dict>", data())
+        .err()
+        .unwrap();
+    assert!(
+        e.message.starts_with("<dict>: invalid axes.current_kn[0] = -3: "),
+        "{e}"
+    );
+}
+
+/// The tasks of a sweep, run one by one in any order and gathered, are the local run bit for
+/// bit (what `shiproute.distributed` does on Dask workers), in both modes; a wrong set of
+/// outputs is refused.
+#[test]
+fn tasks_gathered_in_any_order_are_the_run() {
+    for mode in ["bisection", "grid"] {
+        let env = small_with(&[
+            ("max = 40.0", "max = 10.0"),
+            ("mode = \"bisection\"", &format!("mode = \"{mode}\"")),
+        ])
+        .unwrap();
+        let whole = pool(2).install(|| env.run()).unwrap();
+        let n = env.tasks().len();
+        assert_eq!(n, if mode == "grid" { 3 } else { 1 });
+        let mut outs: Vec<envelope::TaskOutput> = (0..n)
+            .rev()
+            .map(|k| env.run_task(k, &|| {}).unwrap())
+            .collect();
+        // Through JSON and back (as a task result travels), still the same bits.
+        outs = outs
+            .iter()
+            .map(|o| serde_json::from_value(serde_json::to_value(o).unwrap()).unwrap())
+            .collect();
+        let gathered = env.gather(outs.clone()).unwrap();
+        assert_eq!(gathered, whole, "{mode}");
+        assert!(env.max_points() >= whole.evaluated_points);
+        outs.pop();
+        assert!(env.gather(outs).is_err());
+        assert!(env.run_task(n, &|| {}).is_err());
     }
 }
