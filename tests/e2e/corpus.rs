@@ -4,7 +4,7 @@
 //!
 //! `tests/corpus/scenario/*.toml` run as `shiproute optimize FILE`, `tests/corpus/ship/*.toml`
 //! as `shiproute maneuver turning --ship FILE`, `tests/corpus/wop/*.toml` as `shiproute wop
-//! FILE`.
+//! FILE`, `tests/corpus/envelope/*.toml` as `shiproute envelope FILE`.
 
 use std::path::{Path, PathBuf};
 
@@ -80,11 +80,19 @@ fn every_malformed_file_fails_with_its_expected_message() {
             failures.push(e);
         }
     }
+    let envelopes = files("envelope");
+    assert!(envelopes.len() >= 7, "envelope corpus too small");
+    for f in &envelopes {
+        let p = f.to_str().unwrap();
+        if let Err(e) = check(f, &["envelope", p, "--quiet", "--output", out_s]) {
+            failures.push(e);
+        }
+    }
     assert!(
         failures.is_empty(),
         "{} of {} corpus files failed:\n  {}",
         failures.len(),
-        scenarios.len() + ships.len() + wops.len(),
+        scenarios.len() + ships.len() + wops.len() + envelopes.len(),
         failures.join("\n  ")
     );
     // Nothing was written for any of them.
@@ -93,7 +101,7 @@ fn every_malformed_file_fails_with_its_expected_message() {
 
 #[test]
 fn every_corpus_file_has_a_sidecar_and_vice_versa() {
-    for sub in ["scenario", "ship"] {
+    for sub in ["scenario", "ship", "envelope"] {
         for e in std::fs::read_dir(corpus_dir().join(sub)).unwrap() {
             let p = e.unwrap().path();
             let twin = match p.extension().and_then(|x| x.to_str()) {

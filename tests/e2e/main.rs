@@ -3,6 +3,7 @@
 mod util;
 
 mod corpus;
+mod envelope;
 mod evaluate;
 mod maneuver;
 mod optimize;

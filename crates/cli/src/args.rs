@@ -39,6 +39,12 @@ pub enum Command {
         after_help = "Example:\n  shiproute evaluate scenarios/bosporus.toml --case N-ideal-35 --schedule 0,5,10,10,5,0,-5,-10,-10,-5,0,0,0,0,0,0,0,0"
     )]
     Evaluate(crate::commands::evaluate::EvaluateArgs),
+    /// Safe-transit envelope: the largest wind that keeps the hull in the lane, by direction,
+    /// current, ship and passage (every point one optimisation; the boundary by bisection).
+    #[command(
+        after_help = "Example:\n  shiproute envelope scenarios/bosporus_envelope.toml --output out/envelope --threads 2\n\nWrites envelope.json, envelope.csv, polar_SHIP_PASSAGE_cCURRENT.svg per (ship, passage, current) and boundary_*_in.mcap / _out.mcap (the worst in-lane and first out-of-lane point at the boundary)."
+    )]
+    Envelope(crate::commands::envelope::EnvelopeArgs),
 }
 
 /// `shiproute optimize`.

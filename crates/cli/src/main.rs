@@ -75,6 +75,7 @@ fn main() -> ExitCode {
         args::Command::Optimize(o) => commands::optimize::run(o),
         args::Command::Wop(w) => commands::wop::run(w),
         args::Command::Evaluate(e) => commands::evaluate::run(e),
+        args::Command::Envelope(e) => commands::envelope::run(e),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

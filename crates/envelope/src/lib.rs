@@ -27,8 +27,8 @@ pub mod waves;
 
 use std::path::{Path, PathBuf};
 
-use passage::{CaseDef, MethodKind, Scenario, ScenarioError};
 use front::source::quoted;
+use passage::{CaseDef, MethodKind, Scenario, ScenarioError};
 use serde::{Deserialize, Serialize};
 use shipdyn::environment::Conditions;
 use waterway::Pose;
@@ -65,9 +65,9 @@ pub enum EnvelopeError {
     /// An error already placed in the file it is about (the base scenario, a ship file).
     #[error("{0}")]
     Located(front::Error),
-    /// A point's search failed.
+    /// A point's search failed (boxed: the error stays small on the hot `Result`s).
     #[error("{0}")]
-    Scenario(#[from] ScenarioError),
+    Scenario(Box<ScenarioError>),
     /// A point's best cost is not a finite number (the ship left the model's range): the
     /// sweep failed, it is never reported as a result.
     #[error("point {point}: the best cost is {cost}, not a finite number: the run failed")]
@@ -82,6 +82,12 @@ pub enum EnvelopeError {
     Gather(String),
 }
 
+impl From<ScenarioError> for EnvelopeError {
+    fn from(e: ScenarioError) -> Self {
+        EnvelopeError::Scenario(Box::new(e))
+    }
+}
+
 impl From<EnvelopeError> for front::Error {
     /// Input errors (exit 2, `InputError`) for what the user wrote, run failures (exit 1,
     /// `SimulationError`) for a point that failed or a file that could not be written.
@@ -90,9 +96,7 @@ impl From<EnvelopeError> for front::Error {
             EnvelopeError::Located(e) => e,
             EnvelopeError::Invalid { .. } => front::Error::input(e.to_string()),
             EnvelopeError::Gather(m) => front::Error::input(m),
-            EnvelopeError::Scenario(ScenarioError::Ship { ref source, .. })
-                if !source.is_run_failure() =>
-            {
+            EnvelopeError::Scenario(ref s) if matches!(**s, ScenarioError::Ship { ref source, .. } if !source.is_run_failure()) => {
                 front::Error::input(e.to_string())
             }
             other => front::Error::run(other.to_string()),
@@ -434,54 +438,53 @@ impl Envelope {
                 ))
             }
         };
-        let waves = match raw.waves.rule.as_str() {
-            "none" => WaveRule::None,
-            "fully-developed" => WaveRule::FullyDeveloped,
-            "fixed" => {
-                let h = raw.waves.hs_m.ok_or_else(|| {
-                    bad(
-                        "waves.rule",
-                        &quoted("fixed"),
-                        "rule \"fixed\" needs waves.hs_m [m]",
-                    )
-                })?;
-                if !(h.is_finite() && (0.0..=MAX_HS_M).contains(&h)) {
-                    return Err(bad(
-                        "waves.hs_m",
-                        &h,
-                        &format!("expected a wave height in 0..={MAX_HS_M} [m]"),
-                    ));
+        let waves =
+            match raw.waves.rule.as_str() {
+                "none" => WaveRule::None,
+                "fully-developed" => WaveRule::FullyDeveloped,
+                "fixed" => {
+                    let h = raw.waves.hs_m.ok_or_else(|| {
+                        bad(
+                            "waves.rule",
+                            &quoted("fixed"),
+                            "rule \"fixed\" needs waves.hs_m [m]",
+                        )
+                    })?;
+                    if !(h.is_finite() && (0.0..=MAX_HS_M).contains(&h)) {
+                        return Err(bad(
+                            "waves.hs_m",
+                            &h,
+                            &format!("expected a wave height in 0..={MAX_HS_M} [m]"),
+                        ));
+                    }
+                    WaveRule::Fixed(h)
                 }
-                WaveRule::Fixed(h)
-            }
-            "fetch-limited" => {
-                let f = raw.waves.fetch_km.ok_or_else(|| {
-                    bad(
-                        "waves.rule",
-                        &quoted("fetch-limited"),
-                        "rule \"fetch-limited\" needs waves.fetch_km [km]",
-                    )
-                })?;
-                if !(f.is_finite() && f > 0.0 && f <= 5000.0) {
-                    return Err(bad(
-                        "waves.fetch_km",
-                        &f,
-                        "expected a fetch in (0, 5000] [km]",
-                    ));
+                "fetch-limited" => {
+                    let f = raw.waves.fetch_km.ok_or_else(|| {
+                        bad(
+                            "waves.rule",
+                            &quoted("fetch-limited"),
+                            "rule \"fetch-limited\" needs waves.fetch_km [km]",
+                        )
+                    })?;
+                    if !(f.is_finite() && f > 0.0 && f <= 5000.0) {
+                        return Err(bad(
+                            "waves.fetch_km",
+                            &f,
+                            "expected a fetch in (0, 5000] [km]",
+                        ));
+                    }
+                    WaveRule::FetchLimited(f * 1000.0)
                 }
-                WaveRule::FetchLimited(f * 1000.0)
-            }
-            other => {
-                return Err(with(
+                other => return Err(with(
                     bad(
                         "waves.rule",
                         &quoted(other),
                         "expected \"fetch-limited\", \"fully-developed\", \"fixed\" or \"none\"",
                     ),
                     &["fetch-limited", "fully-developed", "fixed", "none"],
-                ))
-            }
-        };
+                )),
+            };
         let hs_top = waves.hs_m(w.max);
         if hs_top > MAX_HS_M {
             return Err(bad(
@@ -521,11 +524,7 @@ impl Envelope {
         }
         if let Some(q) = raw.quick_max_evals {
             if q == 0 {
-                return Err(bad(
-                    "quick_max_evals",
-                    &0,
-                    "expected at least 1 evaluation",
-                ));
+                return Err(bad("quick_max_evals", &0, "expected at least 1 evaluation"));
             }
             base_sc.raw.optimizer.quick_max_evals = q;
         }
@@ -737,15 +736,16 @@ impl Envelope {
     pub fn run_line(
         &self,
         line: &Line,
-        done: &(dyn Fn() + Sync),
+        done: &(dyn Fn(&PointResult) + Sync),
     ) -> Result<(LineResult, Vec<PointResult>), EnvelopeError> {
         let g = &self.wind_grid_kn;
         let n = g.len() - 1;
         let mut pts: Vec<Option<PointResult>> = vec![None; g.len()];
         let mut eval = |i: usize| -> Result<bool, EnvelopeError> {
             if pts[i].is_none() {
-                pts[i] = Some(self.point(line, g[i])?);
-                done();
+                let p = self.point(line, g[i])?;
+                done(&p);
+                pts[i] = Some(p);
             }
             Ok(pts[i].as_ref().is_some_and(|p| p.within_lane))
         };
@@ -850,12 +850,12 @@ impl Envelope {
     }
 
     /// Runs task `k` of [`Envelope::tasks`] (on the current thread and rayon pool), calling
-    /// `done()` after every point. The output depends on nothing but the envelope and `k`:
+    /// `done(point)` after every point. The output depends on nothing but the envelope and `k`:
     /// a task run in another process or on another host gives the same bits.
     pub fn run_task(
         &self,
         k: usize,
-        done: &(dyn Fn() + Sync),
+        done: &(dyn Fn(&PointResult) + Sync),
     ) -> Result<TaskOutput, EnvelopeError> {
         let tasks = self.tasks();
         let Some(t) = tasks.get(k) else {
@@ -877,7 +877,7 @@ impl Envelope {
             }
             Some(i) => {
                 let p = self.point(&line, self.wind_grid_kn[i])?;
-                done();
+                done(&p);
                 Ok(TaskOutput {
                     task: k,
                     line: None,
@@ -948,14 +948,14 @@ impl Envelope {
 
     /// The sweep on the current rayon pool.
     pub fn run(&self) -> Result<EnvelopeResult, EnvelopeError> {
-        self.run_with_progress(&|| {})
+        self.run_with_progress(&|_| {})
     }
 
-    /// Like [`Envelope::run`], calling `done()` after every point (from worker threads):
+    /// Like [`Envelope::run`], calling `done(point)` after every point (from worker threads):
     /// every task of [`Envelope::tasks`] in parallel, then [`Envelope::gather`].
     pub fn run_with_progress(
         &self,
-        done: &(dyn Fn() + Sync),
+        done: &(dyn Fn(&PointResult) + Sync),
     ) -> Result<EnvelopeResult, EnvelopeError> {
         use rayon::prelude::*;
         let n = self.tasks().len();

@@ -35,7 +35,10 @@ fn invalid_field(r: Result<Envelope, front::Error>) -> String {
         .unwrap_or_else(|| panic!("not located in the file: {e}"));
     let (line, rest) = rest.split_once(':').unwrap();
     let (col, rest) = rest.split_once(':').unwrap();
-    assert!(line.parse::<usize>().is_ok() && col.parse::<usize>().is_ok(), "{e}");
+    assert!(
+        line.parse::<usize>().is_ok() && col.parse::<usize>().is_ok(),
+        "{e}"
+    );
     let field = rest
         .strip_prefix(" invalid ")
         .and_then(|r| r.split_once(" = "))
@@ -176,15 +179,23 @@ fn bad_axes_name_the_field() {
     );
     // An error inside the base scenario is placed in the base file.
     let dir = tempfile::tempdir().unwrap();
-    let base = std::fs::read_to_string(data().join("../../../passage/tests/data/bosporus_small.toml"))
-        .unwrap()
-        .replacen("[ship]", "[ship]\nspeed_kn = -1.0", 1);
+    let base =
+        std::fs::read_to_string(data().join("../../../passage/tests/data/bosporus_small.toml"))
+            .unwrap()
+            .replacen("speed_kn = 10.0", "speed_kn = -1.0", 1);
     std::fs::write(dir.path().join("base.toml"), base).unwrap();
-    let text = SMALL.replace("../../../passage/tests/data/bosporus_small.toml", "base.toml");
+    let text = SMALL.replace(
+        "../../../passage/tests/data/bosporus_small.toml",
+        "base.toml",
+    );
     let e = envelope::load::from_source(&Source::new("env.toml", text), dir.path())
         .err()
         .unwrap();
-    assert!(e.message.contains("base.toml:") && e.message.contains("ship.speed_kn"), "{e}");
+    assert!(
+        e.message
+            .contains("base.toml:23:12: invalid ship.speed_kn = -1"),
+        "{e}"
+    );
     // An unknown ship on the axis names the axis element, with the built-in names.
     assert_eq!(
         invalid_field(small_with(&[(
@@ -351,7 +362,7 @@ fn outputs_are_written_whole() {
     .unwrap();
     let calls = std::sync::atomic::AtomicUsize::new(0);
     let res = env
-        .run_with_progress(&|| {
+        .run_with_progress(&|_| {
             calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         })
         .unwrap();
@@ -403,7 +414,8 @@ fn value_schema_matches_toml() {
         .err()
         .unwrap();
     assert!(
-        e.message.starts_with("<dict>: invalid axes.current_kn[0] = -3: "),
+        e.message
+            .starts_with("<dict>: invalid axes.current_kn[0] = -3: "),
         "{e}"
     );
 }
@@ -424,7 +436,7 @@ fn tasks_gathered_in_any_order_are_the_run() {
         assert_eq!(n, if mode == "grid" { 3 } else { 1 });
         let mut outs: Vec<envelope::TaskOutput> = (0..n)
             .rev()
-            .map(|k| env.run_task(k, &|| {}).unwrap())
+            .map(|k| env.run_task(k, &|_| {}).unwrap())
             .collect();
         // Through JSON and back (as a task result travels), still the same bits.
         outs = outs
@@ -436,6 +448,6 @@ fn tasks_gathered_in_any_order_are_the_run() {
         assert!(env.max_points() >= whole.evaluated_points);
         outs.pop();
         assert!(env.gather(outs).is_err());
-        assert!(env.run_task(n, &|| {}).is_err());
+        assert!(env.run_task(n, &|_| {}).is_err());
     }
 }

@@ -33,3 +33,17 @@ pub use source::Source;
 /// Most worker threads per core a front end starts (`--threads`, Python `threads=`): more
 /// only slow the run down.
 pub const MAX_THREADS_PER_CORE: usize = 4;
+
+/// Worker threads for a run: `requested` (`--threads`, Python `threads=`, named `name` in the
+/// message) from 1 to [`MAX_THREADS_PER_CORE`] × the cores, default all cores.
+pub fn threads(name: &str, requested: Option<i64>) -> Result<usize, Error> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let max = MAX_THREADS_PER_CORE * cores;
+    match requested {
+        Some(n) if n < 1 || n as u64 > max as u64 => Err(Error::input(format!(
+            "invalid {name} = {n}: expected 1 <= threads <= {max} ({MAX_THREADS_PER_CORE} x the {cores} cores)"
+        ))),
+        Some(n) => Ok(n as usize),
+        None => Ok(cores),
+    }
+}

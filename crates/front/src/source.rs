@@ -261,7 +261,10 @@ pub fn did_you_mean<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
     let mut best: Option<(usize, &str)> = None;
     for &c in candidates {
         let cl = c.to_ascii_lowercase();
-        let d = if cl.starts_with(&w) || w.starts_with(&cl) {
+        let d = if cl == w {
+            // Only the case differs (`s` for `S`): the best there is.
+            0
+        } else if cl.starts_with(&w) || w.starts_with(&cl) {
             // `lpp` for `lpp_m`, `speed_knots` for `speed_kn`.
             1
         } else {
@@ -464,6 +467,8 @@ mod tests {
         assert_eq!(did_you_mean("rudder_rate", &c), Some("rudder_rate_deg_s"));
         assert_eq!(did_you_mean("colour", &c), None);
         assert_eq!(did_you_mean("", &c), None);
+        // A case-only difference beats a one-letter one.
+        assert_eq!(did_you_mean("s", &["N", "S"]), Some("S"));
     }
 
     #[test]

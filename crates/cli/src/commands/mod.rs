@@ -1,4 +1,5 @@
 //! One module per subcommand.
+pub mod envelope;
 pub mod evaluate;
 pub mod maneuver;
 pub mod optimize;
