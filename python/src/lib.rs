@@ -4,6 +4,7 @@
 
 mod conv;
 mod errors;
+mod identify;
 mod maneuver;
 mod optim;
 mod passage;
@@ -26,6 +27,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     wop::register(m)?;
     optim::register(m)?;
     passage::register(m)?;
+    identify::register(m)?;
     recording::register(m)?;
     Ok(())
 }

@@ -5,6 +5,7 @@ mod util;
 mod corpus;
 mod envelope;
 mod evaluate;
+mod identify;
 mod maneuver;
 mod optimize;
 mod recording;

@@ -45,6 +45,10 @@ pub enum Command {
         after_help = "Example:\n  shiproute envelope scenarios/bosporus_envelope.toml --output out/envelope --threads 2\n\nWrites envelope.json, envelope.csv, polar_SHIP_PASSAGE_cCURRENT.svg per (ship, passage, current) and boundary_*_in.mcap / _out.mcap (the worst in-lane and first out-of-lane point at the boundary)."
     )]
     Envelope(crate::commands::envelope::EnvelopeArgs),
+    /// Identify a ship's coefficients from its trials (output-error fit, held-out validation).
+    Identify(crate::commands::identify::IdentifyArgs),
+    /// Synthetic sea trials (turns and zigzags with sensor noise) as trial CSVs.
+    Trials(crate::commands::trials::TrialsArgs),
 }
 
 /// `shiproute optimize`.

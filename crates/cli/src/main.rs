@@ -76,6 +76,8 @@ fn main() -> ExitCode {
         args::Command::Wop(w) => commands::wop::run(w),
         args::Command::Evaluate(e) => commands::evaluate::run(e),
         args::Command::Envelope(e) => commands::envelope::run(e),
+        args::Command::Identify(i) => commands::identify::run(i),
+        args::Command::Trials(t) => commands::trials::run(t),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -41,6 +41,9 @@ pub enum Error {
     /// The optimiser refused its settings.
     #[error("optimiser: {0}")]
     Optim(#[from] optim::Error),
+    /// A located boundary error (scenario file: `FILE:LINE:COL: ...`), already one line.
+    #[error("{0}")]
+    Front(front::Error),
     /// File system error.
     #[error("{file}: {message}")]
     Io {
@@ -58,6 +61,16 @@ impl Error {
             Error::Input { .. } | Error::Setting { .. } | Error::Io { .. } => true,
             Error::Ship(e) => !e.is_run_failure(),
             Error::Optim(_) => false,
+            Error::Front(e) => !e.is_run_failure(),
+        }
+    }
+
+    /// The boundary's one-line error (kind and message), as the CLI prints it and Python raises it.
+    pub fn to_front(&self) -> front::Error {
+        match self {
+            Error::Front(e) => e.clone(),
+            e if e.is_input() => front::Error::input(e.to_string()),
+            e => front::Error::run(e.to_string()),
         }
     }
 
@@ -87,5 +100,11 @@ impl Error {
             value: value.to_string(),
             reason: reason.into(),
         }
+    }
+}
+
+impl From<front::Error> for Error {
+    fn from(e: front::Error) -> Self {
+        Error::Front(e)
     }
 }

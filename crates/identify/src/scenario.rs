@@ -33,8 +33,9 @@
 
 use std::path::{Path, PathBuf};
 
+use front::{FieldError, Source};
 use serde::{Deserialize, Serialize};
-use shipdyn::{Ship, ShipFile};
+use shipdyn::Ship;
 
 use crate::error::{Error, Result};
 use crate::fit::{identify, Fit, Free, Settings};
@@ -307,46 +308,291 @@ pub struct Scenario {
     pub files: Vec<PathBuf>,
 }
 
-fn ship_text(name_or_path: &str) -> Result<String> {
-    const BUILT_IN: &[(&str, &str)] = &[("kvlcc2", include_str!("../../../ships/kvlcc2.toml"))];
-    if let Some((_, t)) = BUILT_IN.iter().find(|(n, _)| *n == name_or_path) {
-        return Ok(t.to_string());
+/// Built-in ships with MMG coefficients that can start an identification (name, TOML text).
+const MMG_BUILT_IN: &[(&str, &str)] = &[
+    ("kvlcc2", include_str!("../../../ships/kvlcc2.toml")),
+    (
+        "container300",
+        include_str!("../../../ships/container300.toml"),
+    ),
+];
+
+/// `ship.start`: a built-in MMG ship or an MMG ship file, with its text (for the identified
+/// ship file) and the ship at `scale`.
+fn start_ship(
+    src: &Source,
+    name: &str,
+    scale: &str,
+    base: &Path,
+) -> Result<(Ship, String, String)> {
+    let mmg: Vec<&str> = MMG_BUILT_IN.iter().map(|(n, _)| *n).collect();
+    let not_mmg = |what: String| {
+        FieldError::new("ship.start", front::source::quoted(name), what).with_candidates(&mmg)
+    };
+    let (text, file, origin) =
+        match front::ship::resolve(name, base) {
+            Some(front::ship::ShipRef::BuiltIn(n)) => {
+                match MMG_BUILT_IN.iter().find(|(m, _)| *m == n) {
+                Some((_, t)) => (t.to_string(), format!("<built-in {n}>"), n),
+                None => {
+                    return Err(src
+                        .invalid(&not_mmg(format!(
+                            "the built-in ship '{n}' has no MMG coefficients to fit; expected {} or an MMG ship file",
+                            mmg.join(", ")
+                        )))
+                        .into())
+                }
+            }
+            }
+            Some(front::ship::ShipRef::File(p)) => {
+                let s = Source::read(&p)?;
+                (s.text, p.display().to_string(), p.display().to_string())
+            }
+            None => {
+                return Err(src
+                    .invalid(&not_mmg(format!(
+                        "not a built-in MMG ship ({}) and no such file ({})",
+                        mmg.join(", "),
+                        front::ship::joined(base, name).display()
+                    )))
+                    .into())
+            }
+        };
+    let ssrc = Source::new(file, text);
+    let ship = front::ship::from_source(&ssrc, scale).map_err(|p| match p {
+        front::ship::ShipProblem::File(e) => e,
+        front::ship::ShipProblem::Scale { reason } => src.invalid(&FieldError::new(
+            "ship.scale",
+            front::source::quoted(scale),
+            reason,
+        )),
+        front::ship::ShipProblem::UnknownName => src.invalid(&not_mmg("unknown ship".into())),
+    })?;
+    if !matches!(ship.hull, shipdyn::ship::Hull::Mmg(_)) {
+        return Err(src
+            .invalid(&not_mmg(
+                "the ship does not use the MMG hull model (its coefficients cannot be fitted)"
+                    .into(),
+            ))
+            .into());
     }
-    std::fs::read_to_string(name_or_path).map_err(|e| Error::Io {
-        file: name_or_path.to_string(),
-        message: format!(
-            "{e} (the starting ship must be the built-in 'kvlcc2' or an MMG ship file)"
-        ),
+    Ok((ship, ssrc.text, origin))
+}
+
+/// A ship named in the scenario (`ship.empirical_start`, `synthetic.truth`).
+fn named_ship(src: &Source, name: &str, scale: &str, base: &Path, field: &str) -> Result<Ship> {
+    front::ship::load_field(name, scale, base, field, "ship.scale").map_err(|e| match e {
+        Ok(fe) => Error::Front(src.invalid(&fe)),
+        Err(e) => Error::Front(e),
     })
 }
 
-impl Scenario {
-    /// Reads a scenario; synthetic trials are generated and written into `output` first.
-    pub fn load(path: &Path, output: &Path) -> Result<Scenario> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-            file: origin.clone(),
-            message: e.to_string(),
-        })?;
-        let f: ScenarioFile = toml::from_str(&text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start.min(text.len())].lines().count().max(1))
-                .unwrap_or(0);
-            Error::input(&origin, line, "toml", "", e.message().to_string())
-        })?;
-        let base = path.parent().unwrap_or(Path::new("."));
-        let resolve = |s: &str| -> String {
-            let p = Path::new(s);
-            if p.is_absolute() || front::ship::built_in_names().contains(&s) {
-                s.to_string()
-            } else {
-                base.join(p).display().to_string()
+/// The checks of the scenario's fields that need no ship (ranges, names, roles).
+fn check_file(f: &ScenarioFile) -> std::result::Result<(), FieldError> {
+    use front::in_range;
+    let s = &f.sensors;
+    in_range(
+        "sensors.position_sigma_m",
+        s.position_sigma_m,
+        1e-3,
+        1e3,
+        "m",
+    )?;
+    in_range(
+        "sensors.heading_sigma_deg",
+        s.heading_sigma_deg,
+        1e-4,
+        30.0,
+        "deg",
+    )?;
+    in_range(
+        "sensors.speed_sigma_mps",
+        s.speed_sigma_mps,
+        1e-4,
+        10.0,
+        "m/s",
+    )?;
+    in_range(
+        "sensors.yaw_rate_sigma_deg_s",
+        s.yaw_rate_sigma_deg_s,
+        1e-5,
+        10.0,
+        "deg/s",
+    )?;
+    in_range(
+        "sensors.antenna_forward_m",
+        s.antenna_forward_m,
+        -500.0,
+        500.0,
+        "m",
+    )?;
+    in_range(
+        "sensors.antenna_starboard_m",
+        s.antenna_starboard_m,
+        -100.0,
+        100.0,
+        "m",
+    )?;
+    if let Some(syn) = &f.synthetic {
+        in_range("synthetic.sample_dt_s", syn.sample_dt_s, 0.01, 60.0, "s")?;
+    }
+    if f.free.is_empty() {
+        return Err(FieldError::new(
+            "free",
+            "[]",
+            "name at least one free coefficient ([[free]] name, lower, upper)",
+        ));
+    }
+    for (i, b) in f.free.iter().enumerate() {
+        if model::coefficient_index(&b.name).is_err() {
+            return Err(FieldError::new(
+                format!("free[{i}].name"),
+                front::source::quoted(&b.name),
+                format!(
+                    "unknown coefficient; known: {}",
+                    model::COEFFICIENTS.join(", ")
+                ),
+            )
+            .with_candidates(&model::COEFFICIENTS));
+        }
+        if f.free[..i].iter().any(|o| o.name == b.name) {
+            return Err(FieldError::new(
+                format!("free[{i}].name"),
+                front::source::quoted(&b.name),
+                "named twice",
+            ));
+        }
+        in_range(&format!("free[{i}].lower"), b.lower, -1e3, 1e3, "")?;
+        in_range(&format!("free[{i}].upper"), b.upper, -1e3, 1e3, "")?;
+        if b.lower >= b.upper {
+            return Err(FieldError::new(
+                format!("free[{i}].upper"),
+                front::source::short_number(b.upper),
+                format!("expected upper > lower = {}", b.lower),
+            ));
+        }
+    }
+    if f.trials.is_empty() {
+        return Err(FieldError::new("trials", "[]", "name at least one trial"));
+    }
+    for (i, t) in f.trials.iter().enumerate() {
+        let key = |k: &str| format!("trials[{i}].{k}");
+        let stem = Path::new(&t.file)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        front::safe_name(&key("file"), &stem)?;
+        if f.trials[..i].iter().any(|o| {
+            Path::new(&o.file)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                == Some(stem.clone())
+        }) {
+            return Err(FieldError::new(
+                key("file"),
+                front::source::quoted(&t.file),
+                "a second trial of the same name (the names label the report and the plots)",
+            ));
+        }
+        const KINDS: [&str; 3] = ["turn", "zigzag", "other"];
+        if !KINDS.contains(&t.kind.as_str()) {
+            return Err(FieldError::new(
+                key("kind"),
+                front::source::quoted(&t.kind),
+                "expected turn, zigzag or other",
+            )
+            .with_candidates(&KINDS));
+        }
+        const ROLES: [&str; 2] = ["fit", "predict"];
+        if !ROLES.contains(&t.role.as_str()) {
+            return Err(FieldError::new(
+                key("role"),
+                front::source::quoted(&t.role),
+                "expected fit or predict (held out)",
+            )
+            .with_candidates(&ROLES));
+        }
+        if t.kind != "other" {
+            let r = t.rudder_deg.ok_or_else(|| {
+                FieldError::new(
+                    key("rudder_deg"),
+                    "missing",
+                    format!("needed for a {}", t.kind),
+                )
+            })?;
+            in_range(&key("rudder_deg"), r, -45.0, 45.0, "deg")?;
+            if r.abs() < 1.0 {
+                return Err(FieldError::new(
+                    key("rudder_deg"),
+                    front::source::short_number(r),
+                    "expected |rudder_deg| >= 1 deg for a standard manoeuvre",
+                ));
             }
-        };
-        let start_name = resolve(&f.ship.start);
-        let start_text = ship_text(&start_name)?;
-        let mut start = ShipFile::from_toml(&start_text, &start_name)?.build(&f.ship.scale)?;
+        }
+        if let Some(c) = t.check_deg {
+            in_range(&key("check_deg"), c.abs(), 1.0, 90.0, "deg")?;
+        }
+        if f.synthetic.is_some() {
+            if let Some(a) = t.approach_s {
+                in_range(&key("approach_s"), a, 0.0, 3600.0, "s")?;
+            }
+            if let Some(d) = t.duration_s {
+                in_range(&key("duration_s"), d, 10.0, 36000.0, "s")?;
+            }
+        }
+    }
+    if !f.trials.iter().any(|t| t.role == "fit") {
+        return Err(FieldError::new(
+            "trials",
+            "(no role = \"fit\")",
+            "name at least one trial to fit",
+        ));
+    }
+    let st = &f.settings;
+    in_range("settings.dt_s", st.dt_s, 0.01, 10.0, "s")?;
+    in_range("settings.init_window_s", st.init_window_s, 1.0, 600.0, "s")?;
+    in_range(
+        "settings.global_evals",
+        st.global_evals as f64,
+        0.0,
+        1e6,
+        "",
+    )?;
+    in_range(
+        "settings.global_starts",
+        st.global_starts as f64,
+        0.0,
+        100.0,
+        "",
+    )?;
+    in_range(
+        "settings.lm_iterations",
+        st.lm_iterations as f64,
+        0.0,
+        1000.0,
+        "",
+    )?;
+    Ok(())
+}
+
+impl Scenario {
+    /// Reads a scenario file; synthetic trials are generated and written into
+    /// `output/trials` first.
+    pub fn load(path: &Path, output: &Path) -> Result<Scenario> {
+        let src = Source::read(path)?;
+        Scenario::from_source(&src, &front::source::base_of(path), Some(output))
+    }
+
+    /// A scenario from its text; relative paths resolve against `base`. Synthetic trials are
+    /// written into `output/trials` and read back, or, without `output`, passed through their
+    /// CSV text in memory (the same reader). Every error is located (`FILE:LINE:COL: field =
+    /// value: expected ...`, or the trial file's row and column).
+    pub fn from_source(src: &Source, base: &Path, output: Option<&Path>) -> Result<Scenario> {
+        let origin = src.file.clone();
+        let f: ScenarioFile = src.parse()?;
+        check_file(&f).map_err(|e| src.invalid(&e))?;
+        let invalid = |e: FieldError| Error::Front(src.invalid(&e));
+        let (mut start, start_text, _) = start_ship(src, &f.ship.start, &f.ship.scale, base)?;
         let s = &f.sensors;
         let sensors = Sensors {
             position_sigma: s.position_sigma_m,
@@ -363,10 +609,7 @@ impl Scenario {
             .map(|b| Free::new(&b.name, b.lower, b.upper))
             .collect();
         if let Some(emp) = &f.ship.empirical_start {
-            let e = front::ship::load(&resolve(emp), &f.ship.scale).map_err(|e| Error::Io {
-                file: resolve(emp),
-                message: e.message,
-            })?;
+            let e = named_ship(src, emp, &f.ship.scale, base, "ship.empirical_start")?;
             let names: Vec<&str> = free
                 .iter()
                 .map(|x| x.name.as_str())
@@ -379,87 +622,87 @@ impl Scenario {
                 .collect::<Result<Vec<_>>>()?;
             model::set(&mut start, &idx, &vals)?;
         }
-        let mut kinds = Vec::new();
-        for (i, t) in f.trials.iter().enumerate() {
-            let key = |k: &str| format!("trials[{i}].{k}");
-            let rudder = || {
-                t.rudder_deg.ok_or_else(|| {
-                    Error::setting(&key("rudder_deg"), "missing", "needed for this kind")
-                })
-            };
-            let kind = match t.kind.as_str() {
-                "turn" => Kind::Turn {
-                    rudder: rudder()?.to_radians(),
-                },
-                "zigzag" => {
-                    let r = rudder()?;
-                    Kind::Zigzag {
-                        rudder: r.abs().to_radians(),
-                        check: t.check_deg.unwrap_or(r).abs().to_radians(),
-                        first_starboard: t.first_starboard.unwrap_or(true),
-                    }
-                }
-                "other" => Kind::Other,
-                k => {
-                    return Err(Error::setting(
-                        &key("kind"),
-                        k,
-                        "expected turn, zigzag or other",
-                    ))
-                }
-            };
-            if t.role != "fit" && t.role != "predict" {
-                return Err(Error::setting(
-                    &key("role"),
-                    &t.role,
-                    "expected fit or predict",
-                ));
+        for (i, b) in f.free.iter().enumerate() {
+            let v = model::get(&start, model::coefficient_index(&b.name)?)?;
+            if !(b.lower..=b.upper).contains(&v) {
+                return Err(invalid(FieldError::new(
+                    format!("free[{i}].lower"),
+                    front::source::short_number(b.lower),
+                    format!(
+                        "the starting value of {} ({}) lies outside [lower, upper] = [{}, {}]",
+                        b.name,
+                        front::source::short_number(v),
+                        b.lower,
+                        b.upper
+                    ),
+                )));
             }
-            kinds.push(kind);
+        }
+        let mut kinds = Vec::new();
+        for t in &f.trials {
+            let r = t.rudder_deg.unwrap_or(0.0);
+            kinds.push(match t.kind.as_str() {
+                "turn" => Kind::Turn {
+                    rudder: r.to_radians(),
+                },
+                "zigzag" => Kind::Zigzag {
+                    rudder: r.abs().to_radians(),
+                    check: t.check_deg.unwrap_or(r).abs().to_radians(),
+                    first_starboard: t.first_starboard.unwrap_or(true),
+                },
+                _ => Kind::Other,
+            });
         }
         let mut files = Vec::new();
         let mut truth = None;
-        let trial_dir: PathBuf;
+        let mut read: Vec<Trial> = Vec::new();
         if let Some(syn) = &f.synthetic {
-            let tship =
-                front::ship::load(&resolve(&syn.truth), &f.ship.scale).map_err(|e| Error::Io {
-                    file: resolve(&syn.truth),
-                    message: e.message,
-                })?;
+            let tship = named_ship(src, &syn.truth, &f.ship.scale, base, "synthetic.truth")?;
             let prog: Vec<Manoeuvre> = f
                 .trials
                 .iter()
                 .zip(&kinds)
                 .map(|(t, k)| Manoeuvre {
-                    name: Path::new(&t.file)
-                        .file_stem()
-                        .map(|s| s.to_string_lossy().into_owned())
-                        .unwrap_or_else(|| t.file.clone()),
+                    name: stem_of(&t.file),
                     kind: *k,
                     approach: t.approach_s.unwrap_or(30.0),
                     duration: t.duration_s.unwrap_or(300.0),
                 })
                 .collect();
             let trials = generate(&tship, &prog, &sensors, syn.sample_dt_s, syn.seed)?;
-            trial_dir = output.join("trials");
-            files = write_trials(&trials, &trial_dir)?;
+            match output {
+                Some(out) => {
+                    let dir = out.join("trials");
+                    files = write_trials(&trials, &dir)?;
+                    for (p, k) in files.iter().zip(&kinds) {
+                        read.push(Trial::read(p, *k)?);
+                    }
+                }
+                None => {
+                    for (t, k) in trials.iter().zip(&kinds) {
+                        let origin = format!("<synthetic {}.csv>", t.name);
+                        read.push(Trial::from_csv(&t.to_csv(), &t.name, &origin, *k)?);
+                    }
+                }
+            }
             truth = Some(tship);
         } else {
-            trial_dir = base.to_path_buf();
+            for (i, (t, k)) in f.trials.iter().zip(&kinds).enumerate() {
+                let p = front::ship::joined(base, &t.file);
+                if let Some(why) = front::source::file_problem(&p) {
+                    return Err(invalid(FieldError::new(
+                        format!("trials[{i}].file"),
+                        front::source::quoted(&t.file),
+                        why,
+                    )));
+                }
+                read.push(Trial::read(&p, *k)?);
+            }
         }
+        let n_sp = start.self_propulsion_rps(start.particulars.approach_speed)?;
         let (mut fitted, mut held_out) = (Vec::new(), Vec::new());
-        for (t, k) in f.trials.iter().zip(&kinds) {
-            let p = if truth.is_some() {
-                trial_dir.join(
-                    Path::new(&t.file)
-                        .file_name()
-                        .map(PathBuf::from)
-                        .unwrap_or_else(|| PathBuf::from(&t.file)),
-                )
-            } else {
-                trial_dir.join(&t.file)
-            };
-            let tr = Trial::read(&p, *k)?;
+        for (t, tr) in f.trials.iter().zip(read) {
+            tr.check_inputs(start.particulars.rudder_max, n_sp)?;
             if t.role == "fit" {
                 fitted.push(tr);
             } else {
@@ -492,12 +735,6 @@ impl Scenario {
     /// Identifies, validates on every trial, and builds the report.
     pub fn run(&self) -> Result<(Fit, Report)> {
         let fit = identify(&self.start, &self.fitted, &self.sensors, &self.settings)?;
-        let n_sp = self
-            .start
-            .self_propulsion_rps(self.start.particulars.approach_speed)?;
-        for t in &self.held_out {
-            t.check_inputs(self.start.particulars.rudder_max, n_sp)?;
-        }
         let pr = |s: &Ship, t: &Trial| {
             let p = predict(
                 s,
@@ -623,27 +860,112 @@ impl Scenario {
     }
 }
 
-/// Runs a scenario into `output`: trials (synthetic), `report.json`, `<ship>-identified.toml`.
+fn stem_of(file: &str) -> String {
+    Path::new(file)
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| file.to_string())
+}
+
+/// Runs a scenario into `output`: trials (synthetic), `report.json`, `<ship>-identified.toml`,
+/// `plots/<trial>.svg`.
 pub fn run_scenario(path: &Path, output: &Path) -> Result<Report> {
     let sc = Scenario::load(path, output)?;
-    let (fit, mut report) = sc.run()?;
-    let io = |p: &Path, e: std::io::Error| Error::Io {
-        file: p.display().to_string(),
-        message: e.to_string(),
+    let (fit, report) = sc.run()?;
+    write_outputs(&sc, &fit, report, output)
+}
+
+/// Log time of t = 0 in the recordings (trials carry no date).
+const MCAP_START: &str = "2026-01-01T00:00:00Z";
+
+/// `mcap/<trial>.mcap`: the measured antenna track and heading with the starting and the
+/// identified model's predictions from the approach (the plots' tracks), and the inputs.
+fn write_mcap(
+    sc: &Scenario,
+    t: &Trial,
+    start: &crate::validate::Prediction,
+    identified: &crate::validate::Prediction,
+    path: &Path,
+) -> anyhow::Result<()> {
+    let nan = vec![f64::NAN; t.len()];
+    let pick = |v: &[f64]| -> Vec<f64> {
+        if v.len() == t.len() {
+            v.to_vec()
+        } else {
+            nan.clone()
+        }
     };
-    std::fs::create_dir_all(output).map_err(|e| io(output, e))?;
+    let (sx, sy, sp) = (pick(&start.x), pick(&start.y), pick(&start.psi));
+    let (ix, iy, ip) = (
+        pick(&identified.x),
+        pick(&identified.y),
+        pick(&identified.psi),
+    );
+    let tracks = [
+        recording::tracks::Track {
+            name: "measured",
+            x: &t.x,
+            y: &t.y,
+            psi: &t.psi,
+            rgb: (0.1, 0.1, 0.1),
+        },
+        recording::tracks::Track {
+            name: "start",
+            x: &sx,
+            y: &sy,
+            psi: &sp,
+            rgb: (0.84, 0.15, 0.16),
+        },
+        recording::tracks::Track {
+            name: "identified",
+            x: &ix,
+            y: &iy,
+            psi: &ip,
+            rgb: (0.12, 0.47, 0.71),
+        },
+    ];
+    let mut meta = std::collections::BTreeMap::new();
+    for (k, v) in [
+        ("command", "identify".to_string()),
+        ("scenario", sc.origin.clone()),
+        ("trial", t.origin.clone()),
+        ("ship", sc.start.name.clone()),
+        (
+            "what",
+            "GNSS antenna positions: measured, and predicted from the approach by the starting and the identified model".into(),
+        ),
+    ] {
+        meta.insert(k.to_string(), v);
+    }
+    let start_ns = recording::time::parse_rfc3339(MCAP_START).map_err(|e| anyhow::anyhow!(e))?;
+    recording::tracks::write(path, &t.t, &t.rudder, &t.n, &tracks, start_ns, meta)?;
+    Ok(())
+}
+
+/// Writes the outputs of a run into `output` (each file atomically: a temporary file renamed
+/// into place) and returns the report with their paths in `files`.
+pub fn write_outputs(
+    sc: &Scenario,
+    fit: &Fit,
+    mut report: Report,
+    output: &Path,
+) -> Result<Report> {
+    let io = |p: &Path, e: String| Error::Io {
+        file: p.display().to_string(),
+        message: e,
+    };
+    std::fs::create_dir_all(output).map_err(|e| io(output, e.to_string()))?;
+    let write = |p: &Path, bytes: &[u8]| -> Result<()> {
+        recording::atomic::write_atomic(p, bytes).map_err(|e| io(p, format!("{e:#}")))
+    };
     let ship_path = output.join(format!("{}-identified.toml", sc.start.name));
     let rep_path = output.join("report.json");
+    write(&ship_path, sc.identified_toml(fit).as_bytes())?;
     report.files.push(ship_path.display().to_string());
-    report.files.push(rep_path.display().to_string());
-    let write = |p: &Path, text: &str| -> Result<()> {
-        let tmp = p.with_extension("tmp");
-        std::fs::write(&tmp, text).map_err(|e| io(&tmp, e))?;
-        std::fs::rename(&tmp, p).map_err(|e| io(p, e))
-    };
-    write(&ship_path, &sc.identified_toml(&fit))?;
     let plots = output.join("plots");
-    std::fs::create_dir_all(&plots).map_err(|e| io(&plots, e))?;
+    std::fs::create_dir_all(&plots).map_err(|e| io(&plots, e.to_string()))?;
+    let mcaps = output.join("mcap");
+    std::fs::create_dir_all(&mcaps).map_err(|e| io(&mcaps, e.to_string()))?;
     for t in sc.fitted.iter().chain(&sc.held_out) {
         let ps = predict(
             &sc.start,
@@ -664,13 +986,14 @@ pub fn run_scenario(path: &Path, output: &Path) -> Result<Report> {
             &[("start", &ps, "#d62728"), ("identified", &pf, "#1f77b4")],
         );
         let p = plots.join(format!("{}.svg", t.name));
-        write(&p, &svg)?;
+        write(&p, svg.as_bytes())?;
         report.files.push(p.display().to_string());
+        let m = mcaps.join(format!("{}.mcap", t.name));
+        write_mcap(sc, t, &ps, &pf, &m).map_err(|e| io(&m, format!("{e:#}")))?;
+        report.files.push(m.display().to_string());
     }
-    let json = serde_json::to_string_pretty(&report).map_err(|e| Error::Io {
-        file: rep_path.display().to_string(),
-        message: e.to_string(),
-    })?;
-    write(&rep_path, &json)?;
+    report.files.push(rep_path.display().to_string());
+    let json = serde_json::to_string_pretty(&report).map_err(|e| io(&rep_path, e.to_string()))?;
+    write(&rep_path, json.as_bytes())?;
     Ok(report)
 }

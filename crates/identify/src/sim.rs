@@ -4,7 +4,10 @@
 //! between two samples the integrator takes equal RK4 sub-steps of at most `dt_max`, with the
 //! rudder angle and propeller speed interpolated linearly between the recorded values at each
 //! RK stage time, so the outputs land exactly on the recorded times whatever the sampling.
-//! The recorded rudder is the *actual* angle, so no actuator model is applied.
+//! The recorded rudder is the *actual* angle, so no actuator model is applied, except that the
+//! rudder's history between two samples follows the steering gear where the samples show it
+//! stopping or starting a full-rate move inside the interval (see `steering_kink`): the
+//! interval is then integrated in two pieces, split at the kink.
 
 use shipdyn::dynamics::derivatives;
 use shipdyn::environment::Conditions;
@@ -85,6 +88,88 @@ fn add(s: &S, k: &[f64; 6], h: f64) -> S {
     }
 }
 
+/// RK4 over `span` seconds in equal sub-steps of at most `dt_max`, the rudder angle and the
+/// propeller speed linear in time from their values at the start to those at the end.
+#[inline]
+fn segment(ship: &Ship, mut s: S, span: f64, d: (f64, f64), n: (f64, f64), dt_max: f64) -> S {
+    let m = (span / dt_max).ceil().max(1.0) as usize;
+    let h = span / m as f64;
+    let (d0, d1) = d;
+    let (n0, n1) = n;
+    for j in 0..m {
+        let a = j as f64 / m as f64;
+        let b = (j as f64 + 0.5) / m as f64;
+        let c = (j + 1) as f64 / m as f64;
+        let (da, db, dc) = (d0 + a * (d1 - d0), d0 + b * (d1 - d0), d0 + c * (d1 - d0));
+        let (na, nb, nc) = (n0 + a * (n1 - n0), n0 + b * (n1 - n0), n0 + c * (n1 - n0));
+        let k1 = rhs(ship, &s, da, na);
+        let k2 = rhs(ship, &add(&s, &k1, 0.5 * h), db, nb);
+        let k3 = rhs(ship, &add(&s, &k2, 0.5 * h), db, nb);
+        let k4 = rhs(ship, &add(&s, &k3, h), dc, nc);
+        let mut k = [0.0; 6];
+        for q in 0..6 {
+            k[q] = (k1[q] + 2.0 * (k2[q] + k3[q]) + k4[q]) / 6.0;
+        }
+        s = add(&s, &k, h);
+    }
+    s
+}
+
+/// The direction (±1) of sample interval `j` when the recorded rudder moves through it at the
+/// steering gear's full rate (within 1 % and the 1e-4° of the CSV's rounding), else 0.
+#[inline]
+fn full_rate(trial: &Trial, j: usize, rate: f64) -> f64 {
+    if j + 1 >= trial.len() {
+        return 0.0;
+    }
+    let h = trial.t[j + 1] - trial.t[j];
+    let d = trial.rudder[j + 1] - trial.rudder[j];
+    let tol = 0.01 * rate * h + 2e-6;
+    if (d.abs() - rate * h).abs() <= tol {
+        d.signum()
+    } else {
+        0.0
+    }
+}
+
+/// Where, inside sample interval `i`, the steering gear stopped or started moving: the rudder
+/// turns at a constant rate (the ship's `rudder_rate`) or stands still, so an interval whose
+/// recorded change is less than the full rate, next to one at the full rate in the same
+/// direction, holds a kink. After a full-rate interval the rudder reached its order
+/// early (ramp, then hold: the kink at t_i + |Δδ|/rate); before one it started late (hold,
+/// then ramp: at t_{i+1} − |Δδ|/rate). Returns (time, rudder angle) of the kink, or `None`
+/// where linear interpolation is the history (a steady rudder, a full-rate interval, a move
+/// that starts and ends inside one interval, a rate the model's gear cannot reach).
+///
+/// Without it the re-simulation spreads the last part of every rudder move over the whole
+/// interval: on noise-free synthetic trials (steering gear 2.34°/s, 1 s samples) the fit
+/// then misses the truth by up to 0.13 SE (s² 5 × 10⁻⁶ of the noise); with it, by < 10⁻³ SE
+/// (s² 10⁻¹³), see `tests/rudder_input.rs`.
+#[inline]
+fn steering_kink(trial: &Trial, i: usize, rate: f64) -> Option<(f64, f64)> {
+    if !(rate.is_finite() && rate > 0.0) {
+        return None;
+    }
+    let (t0, t1) = (trial.t[i], trial.t[i + 1]);
+    let (d0, d1) = (trial.rudder[i], trial.rudder[i + 1]);
+    let d = d1 - d0;
+    if d.abs() <= 2e-6 || full_rate(trial, i, rate) != 0.0 {
+        return None;
+    }
+    let run = d.abs() / rate;
+    if run >= t1 - t0 {
+        return None;
+    }
+    let dir = d.signum();
+    if i > 0 && full_rate(trial, i - 1, rate) == dir {
+        return Some((t0 + run, d1));
+    }
+    if full_rate(trial, i + 1, rate) == dir {
+        return Some((t1 - run, d0));
+    }
+    None
+}
+
 /// Simulates `trial` with `ship` from `init`; fills `out` at every sample time. Returns false
 /// (outputs partly NaN) when the state stops being finite or the speed exceeds three times the
 /// initial speed (a model outside its validity, never a valid prediction). Allocation-free once
@@ -121,28 +206,18 @@ pub fn simulate(
         out.r[i] = s.r;
     };
     record(out, 0, &s);
+    let rate = ship.particulars.rudder_rate;
     for i in 0..nt - 1 {
         let (t0, t1) = (trial.t[i], trial.t[i + 1]);
         let (d0, d1) = (trial.rudder[i], trial.rudder[i + 1]);
         let (n0, n1) = (trial.n[i], trial.n[i + 1]);
-        let span = t1 - t0;
-        let m = (span / dt_max).ceil().max(1.0) as usize;
-        let h = span / m as f64;
-        for j in 0..m {
-            let a = j as f64 / m as f64;
-            let b = (j as f64 + 0.5) / m as f64;
-            let c = (j + 1) as f64 / m as f64;
-            let (da, db, dc) = (d0 + a * (d1 - d0), d0 + b * (d1 - d0), d0 + c * (d1 - d0));
-            let (na, nb, nc) = (n0 + a * (n1 - n0), n0 + b * (n1 - n0), n0 + c * (n1 - n0));
-            let k1 = rhs(ship, &s, da, na);
-            let k2 = rhs(ship, &add(&s, &k1, 0.5 * h), db, nb);
-            let k3 = rhs(ship, &add(&s, &k2, 0.5 * h), db, nb);
-            let k4 = rhs(ship, &add(&s, &k3, h), dc, nc);
-            let mut k = [0.0; 6];
-            for q in 0..6 {
-                k[q] = (k1[q] + 2.0 * (k2[q] + k3[q]) + k4[q]) / 6.0;
+        match steering_kink(trial, i, rate) {
+            Some((tk, dk)) => {
+                let nk = n0 + (tk - t0) / (t1 - t0) * (n1 - n0);
+                s = segment(ship, s, tk - t0, (d0, dk), (n0, nk), dt_max);
+                s = segment(ship, s, t1 - tk, (dk, d1), (nk, n1), dt_max);
             }
-            s = add(&s, &k, h);
+            None => s = segment(ship, s, t1 - t0, (d0, d1), (n0, n1), dt_max),
         }
         let ok = [s.x, s.y, s.psi, s.u, s.v, s.r]
             .iter()

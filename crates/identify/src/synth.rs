@@ -186,10 +186,131 @@ pub fn write_trials(trials: &[Trial], dir: &std::path::Path) -> Result<Vec<std::
     let mut paths = Vec::new();
     for t in trials {
         let p = dir.join(format!("{}.csv", t.name));
-        let tmp = dir.join(format!(".{}.csv.tmp", t.name));
-        std::fs::write(&tmp, t.to_csv()).map_err(|e| io(&tmp, e))?;
-        std::fs::rename(&tmp, &p).map_err(|e| io(&p, e))?;
+        recording::atomic::write_atomic(&p, t.to_csv().as_bytes()).map_err(|e| Error::Io {
+            file: p.display().to_string(),
+            message: format!("{e:#}"),
+        })?;
         paths.push(p);
     }
     Ok(paths)
+}
+
+/// A programme from its one-line form (the `shiproute trials --programme` flag): manoeuvres
+/// separated by commas, `turn:R` (rudder R deg, negative = port) or `zigzag:R/C` (rudder R,
+/// check angle C deg, first to starboard; `zigzag:R/C:port` first to port), each recorded for
+/// `duration` s after an `approach` s straight approach. Names: `turn35_stbd`, `turn35_port`,
+/// `zigzag20` (`zigzag20_10` where C ≠ R), `_port` appended for a zigzag first to port.
+/// The error says which item is wrong and why.
+pub fn parse_programme(
+    spec: &str,
+    approach: f64,
+    duration: f64,
+) -> std::result::Result<Vec<Manoeuvre>, String> {
+    let num = |item: &str, s: &str, what: &str| -> std::result::Result<f64, String> {
+        match s.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() && v.abs() >= 1.0 && v.abs() <= 45.0 => Ok(v),
+            _ => Err(format!(
+                "'{item}': {what} = '{s}': expected a number of degrees with 1 <= |{what}| <= 45"
+            )),
+        }
+    };
+    let fmt = |v: f64| {
+        let s = format!("{}", v.abs());
+        s.replace('.', "p")
+    };
+    let mut out: Vec<Manoeuvre> = Vec::new();
+    for item in spec.split(',').map(str::trim) {
+        if item.is_empty() {
+            return Err("an empty item (expected turn:R or zigzag:R/C, comma separated)".into());
+        }
+        let mut parts = item.split(':');
+        let kind = parts.next().unwrap_or("").trim();
+        let args = parts.next().unwrap_or("");
+        let side = parts.next().map(str::trim);
+        if parts.next().is_some() {
+            return Err(format!("'{item}': too many ':' parts"));
+        }
+        let m = match kind {
+            "turn" => {
+                if side.is_some() {
+                    return Err(format!(
+                        "'{item}': a turn takes no side (a negative rudder angle turns to port)"
+                    ));
+                }
+                let r = num(item, args, "rudder")?;
+                let name = format!("turn{}_{}", fmt(r), if r > 0.0 { "stbd" } else { "port" });
+                Manoeuvre::turn(&name, r, approach, duration)
+            }
+            "zigzag" => {
+                let (r, c) = match args.split_once('/') {
+                    Some((r, c)) => (num(item, r, "rudder")?, num(item, c, "check")?),
+                    None => {
+                        let r = num(item, args, "rudder")?;
+                        (r, r)
+                    }
+                };
+                let first_starboard = match side {
+                    None | Some("stbd") => true,
+                    Some("port") => false,
+                    Some(s) => {
+                        return Err(format!("'{item}': side '{s}': expected stbd or port"));
+                    }
+                };
+                let mut name = format!("zigzag{}", fmt(r));
+                if c.abs() != r.abs() {
+                    name.push_str(&format!("_{}", fmt(c)));
+                }
+                if !first_starboard {
+                    name.push_str("_port");
+                }
+                Manoeuvre::zigzag(&name, r.abs(), c.abs(), first_starboard, approach, duration)
+            }
+            k => {
+                return Err(format!(
+                    "'{item}': unknown manoeuvre '{k}': expected turn:R or zigzag:R/C"
+                ))
+            }
+        };
+        if out.iter().any(|o| o.name == m.name) {
+            return Err(format!("'{item}': {} given twice", m.name));
+        }
+        out.push(m);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn programme_names_and_errors() {
+        let p = parse_programme(
+            "turn:35, turn:-35, zigzag:20/20, zigzag:10/5:port",
+            30.0,
+            400.0,
+        )
+        .unwrap();
+        let names: Vec<&str> = p.iter().map(|m| m.name.as_str()).collect();
+        assert_eq!(
+            names,
+            ["turn35_stbd", "turn35_port", "zigzag20", "zigzag10_5_port"]
+        );
+        assert_eq!(
+            p[1].kind,
+            Kind::Turn {
+                rudder: -35f64.to_radians()
+            }
+        );
+        for (bad, says) in [
+            ("turn:50", "1 <= |rudder| <= 45"),
+            ("spiral:5", "unknown manoeuvre"),
+            ("turn:35,turn:35", "given twice"),
+            ("zigzag:10/10:up", "expected stbd or port"),
+            ("turn:35,", "empty item"),
+        ] {
+            let e = parse_programme(bad, 30.0, 400.0).unwrap_err();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
+    }
 }

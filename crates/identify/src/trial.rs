@@ -222,10 +222,7 @@ impl Trial {
     /// Reads a trial CSV file; the name is the file stem.
     pub fn read(path: &Path, kind: Kind) -> Result<Trial> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-            file: origin.clone(),
-            message: e.to_string(),
-        })?;
+        let text = front::source::read_text(path)?;
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())

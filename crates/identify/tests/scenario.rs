@@ -102,11 +102,65 @@ fn kvlcc2_identify_scenario() {
     let json = std::fs::read_to_string(out.path().join("report.json")).unwrap();
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v["coefficients"].as_array().unwrap().len(), 6);
-    assert_eq!(v["files"].as_array().unwrap().len(), 10);
+    assert_eq!(v["files"].as_array().unwrap().len(), 14);
     let svg = std::fs::read_to_string(out.path().join("plots/zigzag10.svg")).unwrap();
     assert_eq!(svg.matches("<polyline").count(), 4);
     assert!(svg.contains("identified: RMS"));
     assert!(out.path().join("trials/zigzag10.csv").exists());
+    // The MCAP of the held-out zigzag read back: every sample on /tracks/state with the
+    // measured track of the CSV and both models' predictions, position fixes per track.
+    let csv = std::fs::read_to_string(out.path().join("trials/zigzag10.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    let bytes = std::fs::read(out.path().join("mcap/zigzag10.mcap")).unwrap();
+    let mut counts = std::collections::BTreeMap::<String, usize>::new();
+    let mut states = Vec::new();
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        *counts.entry(m.channel.topic.clone()).or_default() += 1;
+        if m.channel.topic == "/tracks/state" {
+            states.push(serde_json::from_slice::<serde_json::Value>(&m.data).unwrap());
+        }
+    }
+    assert_eq!(states.len(), rows.len());
+    for k in [
+        "/measured/location",
+        "/start/location",
+        "/identified/location",
+    ] {
+        assert_eq!(counts[k], rows.len(), "{k}");
+    }
+    assert_eq!(counts["/scene"], 1);
+    let report_trial = v["trials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["name"] == "zigzag10")
+        .unwrap();
+    let mut se = 0.0;
+    for (s, r) in states.iter().zip(&rows) {
+        assert_eq!(s["t_s"].as_f64().unwrap(), r[0]);
+        assert_eq!(s["measured_x_m"].as_f64().unwrap(), r[1]);
+        assert_eq!(s["measured_y_m"].as_f64().unwrap(), r[2]);
+        assert!((s["rudder_deg"].as_f64().unwrap() - r[4]).abs() < 1e-9);
+        let (dx, dy) = (
+            s["identified_x_m"].as_f64().unwrap() - r[1],
+            s["identified_y_m"].as_f64().unwrap() - r[2],
+        );
+        se += dx * dx + dy * dy;
+    }
+    // The identified track in the file is the one the report scored.
+    let rms = (se / rows.len() as f64).sqrt();
+    let reported = report_trial["identified"]["rms_position_m"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        (rms - reported).abs() < 1e-6 * reported,
+        "{rms} vs {reported}"
+    );
 }
 
 #[test]
@@ -117,13 +171,17 @@ fn bad_scenarios_are_located() {
     std::fs::write(&p, text.replace("role = \"predict\"", "role = \"guess\"")).unwrap();
     let e = run_scenario(&p, dir.path()).unwrap_err();
     assert!(
-        e.is_input() && e.to_string().contains("trials[2].role"),
+        e.is_input()
+            && e.to_string()
+                .contains("trials[2].role = \"guess\": expected fit or predict"),
         "{e}"
     );
     std::fs::write(&p, text.replace("lm_iterations", "lm_iters")).unwrap();
     let e = run_scenario(&p, dir.path()).unwrap_err();
     assert!(
-        e.is_input() && e.to_string().contains("lm_iters") && e.to_string().contains("row"),
+        e.is_input()
+            && e.to_string()
+                .contains("s.toml:97:1: settings.lm_iters: unknown field"),
         "{e}"
     );
     // Real (non-synthetic) trials: a missing file is named.
@@ -134,7 +192,9 @@ fn bad_scenarios_are_located() {
     std::fs::write(&p, real).unwrap();
     let e = run_scenario(&p, dir.path()).unwrap_err();
     assert!(
-        e.is_input() && e.to_string().contains("turn35_stbd.csv"),
+        e.is_input()
+            && e.to_string()
+                .contains("invalid trials[0].file = \"turn35_stbd.csv\": no such file"),
         "{e}"
     );
 }

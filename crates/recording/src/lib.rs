@@ -7,6 +7,7 @@
 //! - [`maneuver`]: the recording of a turning circle or zigzag test;
 //! - [`case`]: the recording of one row of a scenario matrix and its file name;
 //! - [`route`]: the recording of a route's simulated course alterations;
+//! - [`tracks`]: a measured track next to simulated ones (identification);
 //! - [`time`]: RFC 3339 time stamps; [`atomic`]: write-then-rename files.
 
 pub mod atomic;
@@ -14,4 +15,5 @@ pub mod case;
 pub mod maneuver;
 pub mod mcap;
 pub mod route;
+pub mod tracks;
 pub use front::time;

@@ -108,8 +108,8 @@ pub struct Recording<'a> {
 
 /// The file's writer: the `mcap` writer on a temporary file, per-channel sequence numbers and
 /// the never-decreasing time guard.
-struct McapSink {
-    w: mcap::Writer<BufWriter<std::fs::File>>,
+pub(crate) struct McapSink {
+    pub(crate) w: mcap::Writer<BufWriter<std::fs::File>>,
     guard: AtomicFile,
     seq: BTreeMap<u16, u32>,
     buf: Vec<u8>,
@@ -117,7 +117,7 @@ struct McapSink {
 }
 
 impl McapSink {
-    fn create(path: &Path) -> anyhow::Result<McapSink> {
+    pub(crate) fn create(path: &Path) -> anyhow::Result<McapSink> {
         let (guard, f) = AtomicFile::create(path)?;
         // Files are written one after another once the optimisation is over; zstd's own
         // worker threads would only compete with other processes for the cores.
@@ -137,7 +137,7 @@ impl McapSink {
         })
     }
 
-    fn channel_raw(
+    pub(crate) fn channel_raw(
         &mut self,
         topic: &str,
         schema: &str,
@@ -151,7 +151,7 @@ impl McapSink {
             .add_channel(sid, topic, message_encoding, &BTreeMap::new())?)
     }
 
-    fn channel<T: Encode>(&mut self, topic: &str) -> anyhow::Result<u16> {
+    pub(crate) fn channel<T: Encode>(&mut self, topic: &str) -> anyhow::Result<u16> {
         let s = T::get_schema().ok_or_else(|| anyhow!("no schema for {topic}"))?;
         self.channel_raw(
             topic,
@@ -162,7 +162,7 @@ impl McapSink {
         )
     }
 
-    fn time(&mut self, t: u64) -> u64 {
+    pub(crate) fn time(&mut self, t: u64) -> u64 {
         self.last = self.last.max(t);
         self.last
     }
@@ -180,20 +180,25 @@ impl McapSink {
         Ok(())
     }
 
-    fn write<T: Encode>(&mut self, ch: u16, t: u64, msg: &T) -> anyhow::Result<()> {
+    pub(crate) fn write<T: Encode>(&mut self, ch: u16, t: u64, msg: &T) -> anyhow::Result<()> {
         self.buf.clear();
         msg.encode(&mut self.buf)
             .map_err(|e| anyhow!("cannot encode a message: {e}"))?;
         self.write_bytes(ch, t)
     }
 
-    fn write_json<T: Serialize>(&mut self, ch: u16, t: u64, msg: &T) -> anyhow::Result<()> {
+    pub(crate) fn write_json<T: Serialize>(
+        &mut self,
+        ch: u16,
+        t: u64,
+        msg: &T,
+    ) -> anyhow::Result<()> {
         self.buf.clear();
         serde_json::to_writer(&mut self.buf, msg)?;
         self.write_bytes(ch, t)
     }
 
-    fn finish(mut self) -> anyhow::Result<()> {
+    pub(crate) fn finish(mut self) -> anyhow::Result<()> {
         self.w.finish().context("cannot finish the MCAP file")?;
         let f = self
             .w
@@ -204,7 +209,7 @@ impl McapSink {
     }
 }
 
-fn stamp(ns: u64) -> Option<Timestamp> {
+pub(crate) fn stamp(ns: u64) -> Option<Timestamp> {
     Some(Timestamp::new(
         (ns / 1_000_000_000) as u32,
         (ns % 1_000_000_000) as u32,
@@ -220,11 +225,16 @@ fn enu(p: Vec2) -> Point3 {
     }
 }
 
-fn color(r: f64, g: f64, b: f64) -> Option<Color> {
+pub(crate) fn color(r: f64, g: f64, b: f64) -> Option<Color> {
     Some(Color { r, g, b, a: 1.0 })
 }
 
-fn line(kind: fm::line_primitive::Type, pts: &[Vec2], c: Option<Color>, px: f64) -> LinePrimitive {
+pub(crate) fn line(
+    kind: fm::line_primitive::Type,
+    pts: &[Vec2],
+    c: Option<Color>,
+    px: f64,
+) -> LinePrimitive {
     LinePrimitive {
         r#type: kind as i32,
         pose: Some(Pose {
@@ -245,7 +255,7 @@ fn line(kind: fm::line_primitive::Type, pts: &[Vec2], c: Option<Color>, px: f64)
     }
 }
 
-fn entity(id: &str, frame: &str, t: u64, lines: Vec<LinePrimitive>) -> SceneEntity {
+pub(crate) fn entity(id: &str, frame: &str, t: u64, lines: Vec<LinePrimitive>) -> SceneEntity {
     SceneEntity {
         timestamp: stamp(t),
         frame_id: frame.into(),
@@ -388,7 +398,7 @@ fn state_schema() -> Value {
     })
 }
 
-fn heading_deg(psi: f64) -> f64 {
+pub(crate) fn heading_deg(psi: f64) -> f64 {
     shipdyn::units::wrap_pi(psi).to_degrees().rem_euclid(360.0)
 }
 

@@ -199,6 +199,34 @@ def simulate(
     dt_s) + 1`` samples.
     """
 
+def identify(
+    scenario: Union[str, "os.PathLike[str]", Mapping[str, Any]],
+    threads: Optional[int] = None,
+    output: Optional[Union[str, "os.PathLike[str]"]] = None,
+    base_dir: Optional[Union[str, "os.PathLike[str]"]] = None,
+) -> Dict[str, Any]:
+    """Identify a ship's coefficients from its trials (``shiproute identify``).
+
+    ``scenario``: a path to an identification scenario TOML (e.g.
+    ``scenarios/kvlcc2_identify.toml``; its trial files relative to its
+    folder) or a dict with the same schema (its files relative to
+    ``base_dir``, default the current directory). ``threads``: worker threads
+    (default: all cores); the result does not depend on it. ``output``: a
+    folder to write what the CLI writes (report.json,
+    ``<ship>-identified.toml``, ``plots/<trial>.svg``, ``trials/<trial>.csv``
+    for a synthetic scenario); without it nothing is written. Runs without
+    the GIL.
+
+    Returns report.json as a dict: scenario, start_ship, coefficients
+    [{name, truth, start, estimate, std_error, identifiable, reason}],
+    correlation, cost_start, cost_global, cost, observations,
+    variance_factor, evaluations, lm_iterations, warnings, trials [{name,
+    role, measured, start, identified}] with indices advance_m, transfer_m,
+    tactical_diameter_m [m], overshoots_deg [deg] and rms_position_m [m],
+    rms_heading_deg [deg], and files. A bad scenario or trial file raises
+    InputError with the CLI's message (file, line or row, column, value).
+    """
+
 def optimize(
     scenario: Union[str, "os.PathLike[str]", Mapping[str, Any]],
     threads: Optional[int] = None,
