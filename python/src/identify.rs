@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use identify::scenario::{write_outputs, Scenario};
+use ::identify::scenario::{write_outputs, Scenario};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyMapping;
@@ -22,7 +22,8 @@ const DICT_FILE: &str = "<dict>";
 /// same schema (e.g. from tomllib), its files relative to base_dir (default: the current
 /// directory). threads: worker threads (default: all cores); the result does not depend on it.
 /// output: a folder to write what the CLI writes (report.json, <ship>-identified.toml,
-/// plots/<trial>.svg and, for a synthetic scenario, trials/<trial>.csv); without it nothing is
+/// plots/<trial>_{track,heading}.{png,svg}, mcap/<trial>.mcap and, for a synthetic scenario,
+/// trials/<trial>.csv); without it nothing is
 /// written (synthetic trials pass through their CSV text in memory).
 ///
 /// Returns report.json as a dict: scenario, start_ship, coefficients [{name, truth, start,
@@ -33,8 +34,9 @@ const DICT_FILE: &str = "<dict>";
 /// A bad scenario or trial file raises InputError with the CLI's message (file, line or row,
 /// column, value, allowed range).
 #[pyfunction]
+#[pyo3(name = "identify")]
 #[pyo3(signature = (scenario, threads = None, output = None, base_dir = None))]
-fn identify<'py>(
+fn identify_py<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,
     threads: Option<i64>,
@@ -103,6 +105,6 @@ fn identify<'py>(
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(identify, m)?)?;
+    m.add_function(wrap_pyfunction!(identify_py, m)?)?;
     Ok(())
 }

@@ -58,7 +58,9 @@ fn shipped_scenario_is_thread_independent_and_its_ship_turns() {
     for f in [
         "report.json",
         "kvlcc2-identified.toml",
-        "plots/zigzag10.svg",
+        "plots/zigzag10_track.png",
+        "plots/zigzag10_heading.svg",
+        "mcap/zigzag10.mcap",
         "trials/turn35_port.csv",
     ] {
         assert!(out.join(f).is_file(), "{f} written");
@@ -233,7 +235,7 @@ fn bad_scenarios_exit_2_located() {
         &["a.toml:", "global_eval", "did you mean `global_evals`?"],
     );
     // Unknown coefficient, placed at its line.
-    let p = write("b.toml", base.replace("\"hull.n_rrr\"", "\"hull.n_rr\""));
+    let p = write("b.toml", base.replace("\"hull.n_rrr\"", "\"hull.nrrr\""));
     let line = base
         .lines()
         .position(|l| l.contains("\"hull.n_rrr\""))

@@ -8,7 +8,8 @@
 //! * [`fit`]: output-error identification (global stage, Levenberg–Marquardt, covariance);
 //! * [`indices`]: indices-only targets (advance, transfer, tactical diameter, overshoots);
 //! * [`validate`]: held-out prediction errors (RMS position, turning indices, overshoots);
-//! * [`plot`]: SVG of measured vs simulated track and heading per trial;
+//! * [`plot`]: charts (PNG and SVG, the `plot` crate) of measured vs simulated track and
+//!   heading per trial;
 //! * [`scenario`]: TOML scenarios, `report.json`, the identified ship file with provenance.
 #![deny(missing_docs)]
 // Index loops over parallel arrays (samples, matrix rows) read closer to the formulas.

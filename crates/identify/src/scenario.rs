@@ -868,7 +868,7 @@ fn stem_of(file: &str) -> String {
 }
 
 /// Runs a scenario into `output`: trials (synthetic), `report.json`, `<ship>-identified.toml`,
-/// `plots/<trial>.svg`.
+/// `plots/<trial>_{track,heading}.{png,svg}`, `mcap/<trial>.mcap`.
 pub fn run_scenario(path: &Path, output: &Path) -> Result<Report> {
     let sc = Scenario::load(path, output)?;
     let (fit, report) = sc.run()?;
@@ -981,13 +981,23 @@ pub fn write_outputs(
             sc.settings.dt,
             sc.settings.init_window,
         );
-        let svg = crate::plot::trial_svg(
-            t,
-            &[("start", &ps, "#d62728"), ("identified", &pf, "#1f77b4")],
-        );
-        let p = plots.join(format!("{}.svg", t.name));
-        write(&p, svg.as_bytes())?;
-        report.files.push(p.display().to_string());
+        let models = [
+            ("start", &ps, ::plot::Color::RED, true),
+            ("identified", &pf, ::plot::Color::BLUE, false),
+        ];
+        for (what, canvas) in [
+            ("track", crate::plot::track_chart(t, &models)),
+            ("heading", crate::plot::heading_chart(t, &models)),
+        ] {
+            let png = canvas
+                .to_png()
+                .map_err(|e| io(&plots, format!("PNG of {} {what}: {e}", t.name)))?;
+            for (ext, bytes) in [("png", png), ("svg", canvas.to_svg().into_bytes())] {
+                let p = plots.join(format!("{}_{what}.{ext}", t.name));
+                write(&p, &bytes)?;
+                report.files.push(p.display().to_string());
+            }
+        }
         let m = mcaps.join(format!("{}.mcap", t.name));
         write_mcap(sc, t, &ps, &pf, &m).map_err(|e| io(&m, format!("{e:#}")))?;
         report.files.push(m.display().to_string());

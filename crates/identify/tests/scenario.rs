@@ -102,10 +102,25 @@ fn kvlcc2_identify_scenario() {
     let json = std::fs::read_to_string(out.path().join("report.json")).unwrap();
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v["coefficients"].as_array().unwrap().len(), 6);
-    assert_eq!(v["files"].as_array().unwrap().len(), 14);
-    let svg = std::fs::read_to_string(out.path().join("plots/zigzag10.svg")).unwrap();
-    assert_eq!(svg.matches("<polyline").count(), 4);
-    assert!(svg.contains("identified: RMS"));
+    // The 4 synthetic trials, ship file, report, and per trial 2 PNG + 2 SVG plots and an MCAP.
+    assert_eq!(v["files"].as_array().unwrap().len(), 4 + 2 + 4 * 5);
+    let svg = std::fs::read_to_string(out.path().join("plots/zigzag10_track.svg")).unwrap();
+    assert!(
+        svg.contains("identified: RMS") && svg.contains("start: RMS"),
+        "{svg}"
+    );
+    let png = std::fs::read(out.path().join("plots/zigzag10_heading.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    assert_eq!(
+        u32::from_be_bytes(png[16..20].try_into().unwrap()),
+        640,
+        "width"
+    );
+    assert_eq!(
+        u32::from_be_bytes(png[20..24].try_into().unwrap()),
+        400,
+        "height"
+    );
     assert!(out.path().join("trials/zigzag10.csv").exists());
     // The MCAP of the held-out zigzag read back: every sample on /tracks/state with the
     // measured track of the CSV and both models' predictions, position fixes per track.

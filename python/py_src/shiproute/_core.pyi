@@ -213,7 +213,8 @@ def identify(
     ``base_dir``, default the current directory). ``threads``: worker threads
     (default: all cores); the result does not depend on it. ``output``: a
     folder to write what the CLI writes (report.json,
-    ``<ship>-identified.toml``, ``plots/<trial>.svg``, ``trials/<trial>.csv``
+    ``<ship>-identified.toml``, ``plots/<trial>_track.png`` and ``_heading.png``
+    (and ``.svg``), ``mcap/<trial>.mcap``, ``trials/<trial>.csv``
     for a synthetic scenario); without it nothing is written. Runs without
     the GIL.
 

@@ -14,7 +14,7 @@ use crate::Failure;
 #[derive(Debug, clap::Args)]
 #[command(
     about = "Identify a ship's coefficients from its trials (output-error fit, standard errors, held-out validation)",
-    after_help = "Examples:\n  shiproute identify scenarios/kvlcc2_identify.toml\n  shiproute identify scenarios/kvlcc2_identify.toml --json --output out/ident --threads 2\n\nWrites into the output folder (default out/<scenario file stem>): report.json,\n<ship>-identified.toml (accepted by every --ship), plots/<trial>.svg and, for a synthetic\nscenario, trials/<trial>.csv."
+    after_help = "Examples:\n  shiproute identify scenarios/kvlcc2_identify.toml\n  shiproute identify scenarios/kvlcc2_identify.toml --json --output out/ident --threads 2\n\nWrites into the output folder (default out/<scenario file stem>): report.json,\n<ship>-identified.toml (accepted by every --ship), plots/<trial>_track.png and\n_heading.png (and .svg), mcap/<trial>.mcap (measured and simulated tracks, Foxglove) and,\nfor a synthetic scenario, trials/<trial>.csv."
 )]
 pub struct IdentifyArgs {
     /// Identification scenario (TOML, e.g. scenarios/kvlcc2_identify.toml).
