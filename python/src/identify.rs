@@ -43,18 +43,7 @@ fn identify_py<'py>(
     output: Option<PathBuf>,
     base_dir: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let max = front::MAX_THREADS_PER_CORE * cores;
-    let threads = match threads {
-        Some(n) if n < 1 || n as u64 > max as u64 => {
-            return Err(input_error(format!(
-                "invalid threads = {n}: expected 1 <= threads <= {max} ({} x the {cores} cores)",
-                front::MAX_THREADS_PER_CORE
-            )))
-        }
-        Some(n) => n as usize,
-        None => cores,
-    };
+    let threads = front::threads("threads", threads).map_err(front_err)?;
     let (src, base) = if scenario.cast::<PyMapping>().is_ok() {
         let Some(value) = toml_value(scenario, DICT_FILE, "")? else {
             return Err(input_error(format!("{DICT_FILE}: empty scenario")));

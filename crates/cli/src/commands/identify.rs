@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{anyhow, Context};
+use anyhow::Context;
 use identify::scenario::{write_outputs, Report, Scenario};
 
 use crate::output::{print_grid, print_json};
@@ -31,29 +31,16 @@ pub struct IdentifyArgs {
     pub threads: Option<usize>,
 }
 
-/// The `--threads` value checked against the cores (default: all of them).
-pub fn threads(flag: Option<usize>) -> Result<usize, Failure> {
-    let cores = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1);
-    let max = front::MAX_THREADS_PER_CORE * cores;
-    match flag {
-        Some(n) if n == 0 || n > max => Err(Failure::Input(anyhow!(
-            "invalid --threads = {n}: expected 1 <= threads <= {max} ({} x the {cores} cores)",
-            front::MAX_THREADS_PER_CORE
-        ))),
-        Some(n) => Ok(n),
-        None => Ok(cores),
-    }
-}
-
 fn failure(e: identify::Error) -> Failure {
     Failure::from(e.to_front())
 }
 
 /// Runs `shiproute identify`.
 pub fn run(a: IdentifyArgs) -> Result<(), Failure> {
-    let n = threads(a.threads)?;
+    let n = front::threads(
+        "--threads",
+        a.threads.map(|n| i64::try_from(n).unwrap_or(i64::MAX)),
+    )?;
     let out = a.output.clone().unwrap_or_else(|| {
         let stem = a
             .scenario
