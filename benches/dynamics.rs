@@ -31,7 +31,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("rhs_evaluation", |b| {
         b.iter(|| {
             let s = black_box(&s);
-            derivatives(black_box(&ship), &cond, s.psi, s.u, s.v, s.r, s.delta, s.n)
+            derivatives(black_box(&ship), &cond, s.psi, s.velocity(), &s.actuators())
         })
     });
     let orders = Orders { rudder: 0.4, n };

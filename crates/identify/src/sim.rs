@@ -72,7 +72,9 @@ struct S {
 
 #[inline]
 fn rhs(ship: &Ship, s: &S, d: f64, n: f64) -> [f64; 6] {
-    let k = derivatives(ship, &Conditions::default(), s.psi, s.u, s.v, s.r, d, n);
+    let vel = shipdyn::BodyVelocity::new(s.u, s.v, s.r);
+    let act = shipdyn::Actuators::new(d, n);
+    let k = derivatives(ship, &Conditions::default(), s.psi, vel, &act);
     [k.x, k.y, k.psi, k.u, k.v, k.r]
 }
 

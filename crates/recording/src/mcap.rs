@@ -689,7 +689,7 @@ pub fn write(path: &Path, rec: &Recording) -> anyhow::Result<Counts> {
         )?;
         count(TOPIC_TF);
 
-        let f = shipdyn::dynamics::forces(rec.ship, c, s.psi, s.u, s.v, s.r, s.delta, s.n);
+        let f = shipdyn::dynamics::forces(rec.ship, c, s.psi, s.velocity(), &s.actuators());
         let speed = s.u.hypot(s.v);
         let lane = rec.lane.as_ref();
         let state = StateOut {

@@ -74,8 +74,10 @@ pub struct DpPath {
 /// Water speed \[m/s\] at which the surge force vanishes straight ahead on heading `psi` at
 /// propeller speed `n`, in `cond`; `None` if none in (0, 2 × approach speed].
 pub fn steady_speed(ship: &Ship, cond: &Conditions, psi: f64, n: f64) -> Option<f64> {
+    let act = shipdyn::Actuators::new(0.0, n);
     let x = |u: f64| {
-        shipdyn::dynamics::forces(ship, cond, psi, u, 0.0, 0.0, 0.0, n)
+        let vel = shipdyn::BodyVelocity::new(u, 0.0, 0.0);
+        shipdyn::dynamics::forces(ship, cond, psi, vel, &act)
             .total()
             .x
     };

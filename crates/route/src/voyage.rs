@@ -163,11 +163,8 @@ fn rates(
         ship,
         &cond,
         s.psi + h * k.psi,
-        s.u + h * k.u,
-        s.v + h * k.v,
-        s.r + h * k.r,
-        delta,
-        n,
+        shipdyn::BodyVelocity::new(s.u + h * k.u, s.v + h * k.v, s.r + h * k.r),
+        &shipdyn::Actuators::new(delta, n),
     );
     let (dlat, dlon) = latlon_rates(lat, d.x, d.y);
     Ok((

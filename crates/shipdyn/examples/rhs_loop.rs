@@ -1,29 +1,70 @@
-//! Evaluates the right-hand side N times (for `valgrind --tool=callgrind` instruction counts):
-//! `cargo run --release -p shipdyn --example rhs_loop -- 1000000`.
+//! Evaluates the right-hand side (or one RK4 step) N times, for `valgrind --tool=callgrind`
+//! instruction counts and a rough time:
+//! `cargo run --release -p shipdyn --example rhs_loop -- 1000000 [rhs|step] [ship] [scale]`.
+//! Instructions per evaluation: run under callgrind at two N and divide the difference.
 use std::hint::black_box;
 
 use shipdyn::dynamics::derivatives;
-use shipdyn::environment::Conditions;
-use shipdyn::Ship;
+use shipdyn::environment::{Calm, Conditions};
+use shipdyn::integrate::step;
+use shipdyn::{Actuators, BodyVelocity, Orders, Ship, ShipState};
 
 fn main() -> Result<(), shipdyn::Error> {
-    let n_evals: usize = std::env::args()
-        .nth(1)
+    let args: Vec<String> = std::env::args().collect();
+    let n_evals: usize = args
+        .get(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(1_000_000);
-    let ship = Ship::load("kvlcc2", "full")?;
-    let n = ship.self_propulsion_rps(ship.particulars.approach_speed)?;
+    let what = args.get(2).map(String::as_str).unwrap_or("rhs");
+    let ship = Ship::load(
+        args.get(3).map(String::as_str).unwrap_or("kvlcc2"),
+        args.get(4).map(String::as_str).unwrap_or("full"),
+    )?;
+    let u0 = ship.particulars.approach_speed;
+    let n = ship.self_propulsion_rps(u0)?;
     let cond = Conditions::default();
+    let l = ship.particulars.lpp;
     let mut acc = 0.0;
     let t0 = std::time::Instant::now();
-    for k in 0..n_evals {
-        let v = -0.8 + 1e-9 * k as f64;
-        let d = derivatives(black_box(&ship), &cond, 0.3, 6.0, v, 0.004, 0.4, n);
-        acc += d.r;
+    match what {
+        "step" => {
+            // A steady turn: the rudder rests at its order, as in most steps of a manoeuvre.
+            let mut s = ShipState {
+                u: 0.8 * u0,
+                v: -0.1 * u0,
+                r: 0.3 * u0 / l,
+                delta: 0.61,
+                n,
+                ..Default::default()
+            };
+            let orders = Orders { rudder: 0.61, n };
+            let dt = ship.l_over_v() / 40.0;
+            for _ in 0..n_evals {
+                let next = step(black_box(&ship), &Calm, black_box(&s), &orders, dt);
+                acc += next.r;
+                s = ShipState { t: 0.0, ..next };
+            }
+        }
+        _ => {
+            for k in 0..n_evals {
+                let v = -0.1 * u0 + 1e-9 * k as f64;
+                // Every input through black_box: nothing (sin/cos of ψ and δ included) may be
+                // hoisted; a new rudder angle every call (sin δ, cos δ computed each time, the
+                // worst case of an RK4 stage).
+                let d = derivatives(
+                    black_box(&ship),
+                    black_box(&cond),
+                    black_box(0.3),
+                    BodyVelocity::new(black_box(0.8 * u0), v, black_box(0.3 * u0 / l)),
+                    &Actuators::new(black_box(0.4), black_box(n)),
+                );
+                acc += d.r;
+            }
+        }
     }
     let el = t0.elapsed().as_secs_f64();
     println!(
-        "{n_evals} evaluations, {:.1} ns each (checksum {acc:e})",
+        "{n_evals} x {what}, {:.1} ns each (checksum {acc:e})",
         el / n_evals as f64 * 1e9
     );
     Ok(())

@@ -30,7 +30,7 @@
 use crate::environment::Conditions;
 use crate::forces::{Forces, Motion, PropellerState};
 use crate::ship::Ship;
-use crate::state::StateDot;
+use crate::state::{Actuators, BodyVelocity, StateDot};
 
 /// Forces by source at one instant (for output channels and tests).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -57,22 +57,18 @@ impl ForceBreakdown {
     }
 }
 
-/// All forces at heading `psi` \[rad\], water-relative (`u`, `v`, `r`), rudder angle `delta`
-/// \[rad\] and propeller speed `n` \[rev/s\] in conditions `cond`.
+/// All forces at heading `psi` \[rad\], water-relative body velocity `vel` and actual
+/// actuators `act` (rudder angle, propeller speed) in conditions `cond`.
 #[inline]
-#[allow(clippy::too_many_arguments)]
 pub fn forces(
     ship: &Ship,
     cond: &Conditions,
     psi: f64,
-    u: f64,
-    v: f64,
-    r: f64,
-    delta: f64,
-    n: f64,
+    vel: BodyVelocity,
+    act: &Actuators,
 ) -> ForceBreakdown {
-    let m = Motion::new(u, v, r, ship.particulars.lpp);
-    let (hull, prop_state, rudder) = ship.forces_motion(&m, delta, n);
+    let m = Motion::from_velocity(vel, ship.particulars.lpp);
+    let (hull, prop_state, rudder) = ship.forces_motion(&m, act);
     let mut wind = Forces::default();
     if cond.wind_speed > 0.0 {
         if let Some(w) = &ship.wind {
@@ -80,7 +76,7 @@ pub fn forces(
             let (s, c) = psi.sin_cos();
             let cx = cond.current_north * c + cond.current_east * s;
             let cy = -cond.current_north * s + cond.current_east * c;
-            wind = w.forces(cond.wind_speed, cond.wind_from, psi, u + cx, v + cy);
+            wind = w.forces(cond.wind_speed, cond.wind_from, psi, vel.u + cx, vel.v + cy);
         }
     }
     let waves = if cond.wave_height > 0.0 {
@@ -106,7 +102,8 @@ pub fn forces(
 /// Rigid-body accelerations from total forces (the 2×2 sway–yaw system uses the inverse
 /// precomputed when the ship was built).
 #[inline]
-pub fn accelerations(ship: &Ship, u: f64, v: f64, r: f64, f: Forces) -> (f64, f64, f64) {
+pub fn accelerations(ship: &Ship, vel: BodyVelocity, f: Forces) -> (f64, f64, f64) {
+    let BodyVelocity { u, v, r } = vel;
     let i = &ship.inertia;
     let m = i.mass;
     let xg = ship.particulars.xg;
@@ -119,23 +116,19 @@ pub fn accelerations(ship: &Ship, u: f64, v: f64, r: f64, f: Forces) -> (f64, f6
     (du, dv, dr)
 }
 
-/// The right-hand side: state derivative at heading `psi` \[rad\], water-relative velocities
-/// (`u`, `v`, `r`), actual rudder `delta` \[rad\] and propeller speed `n` \[rev/s\], in
-/// `cond` (current).
+/// The right-hand side: state derivative at heading `psi` \[rad\], water-relative body
+/// velocity `vel` and actual actuators `act`, in `cond` (current).
 #[inline]
-#[allow(clippy::too_many_arguments)]
 pub fn derivatives(
     ship: &Ship,
     cond: &Conditions,
     psi: f64,
-    u: f64,
-    v: f64,
-    r: f64,
-    delta: f64,
-    n: f64,
+    vel: BodyVelocity,
+    act: &Actuators,
 ) -> StateDot {
-    let f = forces(ship, cond, psi, u, v, r, delta, n).total();
-    let (mut du, mut dv, dr) = accelerations(ship, u, v, r, f);
+    let f = forces(ship, cond, psi, vel, act).total();
+    let BodyVelocity { u, v, r } = vel;
+    let (mut du, mut dv, dr) = accelerations(ship, vel, f);
     let (s, c) = psi.sin_cos();
     let vn = u * c - v * s;
     let ve = u * s + v * c;

@@ -149,6 +149,24 @@ impl Environment for Uniform {
     }
 }
 
+/// One axis of a regular grid: `count` nodes at `start`, `start + step`, … \[m\].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridAxis {
+    /// First node \[m\].
+    pub start: f64,
+    /// Node spacing \[m\] (> 0).
+    pub step: f64,
+    /// Number of nodes (≥ 2).
+    pub count: usize,
+}
+
+impl GridAxis {
+    /// `count` nodes from `start` every `step`.
+    pub const fn new(start: f64, step: f64, count: usize) -> Self {
+        GridAxis { start, step, count }
+    }
+}
+
 /// Conditions on a regular grid (x north, y east, in the local metric frame) at one or more
 /// times; bilinear interpolation in space, linear in time, clamped at the edges.
 ///
@@ -167,18 +185,24 @@ pub struct Gridded {
 }
 
 impl Gridded {
-    /// Builds a grid; `nodes` has `times.len() * nx * ny` entries ordered time, x, y.
-    #[allow(clippy::too_many_arguments)]
+    /// Builds a grid over the axes `x` (north) and `y` (east); `nodes` has
+    /// `times.len() * x.count * y.count` entries ordered time, x, y.
     pub fn new(
-        x0: f64,
-        dx: f64,
-        nx: usize,
-        y0: f64,
-        dy: f64,
-        ny: usize,
+        x: GridAxis,
+        y: GridAxis,
         times: Vec<f64>,
         nodes: Vec<Conditions>,
     ) -> Result<Gridded> {
+        let GridAxis {
+            start: x0,
+            step: dx,
+            count: nx,
+        } = x;
+        let GridAxis {
+            start: y0,
+            step: dy,
+            count: ny,
+        } = y;
         if !(dx > 0.0 && dy > 0.0 && dx.is_finite() && dy.is_finite()) || nx < 2 || ny < 2 {
             return Err(Error::invalid(
                 "grid",
@@ -342,7 +366,13 @@ mod tests {
                 }
             }
         }
-        let g = Gridded::new(0.0, 100.0, 3, 0.0, 50.0, 2, vec![0.0, 100.0], nodes).unwrap();
+        let g = Gridded::new(
+            GridAxis::new(0.0, 100.0, 3),
+            GridAxis::new(0.0, 50.0, 2),
+            vec![0.0, 100.0],
+            nodes,
+        )
+        .unwrap();
         let c = g.at(0.0, 150.0, 20.0);
         assert!((c.current_east - 0.15).abs() < 1e-12);
         let c = g.at(50.0, 150.0, 20.0);
@@ -351,6 +381,12 @@ mod tests {
         assert!(c.wind_from.abs() < 1e-9, "{}", c.wind_from.to_degrees());
         let grad = g.current_gradient(0.0, 150.0, 20.0).unwrap();
         assert!((grad[1][0] - 0.001).abs() < 1e-12 && grad[0][0].abs() < 1e-15);
-        assert!(Gridded::new(0.0, 1.0, 1, 0.0, 1.0, 2, vec![0.0], vec![]).is_err());
+        assert!(Gridded::new(
+            GridAxis::new(0.0, 1.0, 1),
+            GridAxis::new(0.0, 1.0, 2),
+            vec![0.0],
+            vec![]
+        )
+        .is_err());
     }
 }

@@ -9,7 +9,7 @@
 use crate::dynamics::derivatives;
 use crate::environment::Environment;
 use crate::ship::Ship;
-use crate::state::{Orders, ShipState, StateDot};
+use crate::state::{Actuators, BodyVelocity, Orders, ShipState, StateDot};
 
 /// Moves `from` toward `to` by at most `max_change` (≥ 0).
 #[inline]
@@ -48,8 +48,7 @@ fn rhs<E: Environment + ?Sized>(
     s: &ShipState,
     d: &StateDot,
     h: f64,
-    delta: f64,
-    n: f64,
+    act: &Actuators,
 ) -> StateDot {
     let t = s.t + h;
     let x = s.x + h * d.x;
@@ -58,16 +57,8 @@ fn rhs<E: Environment + ?Sized>(
     if let Some(g) = env.current_gradient(t, x, y) {
         cond.current_gradient = g;
     }
-    derivatives(
-        ship,
-        &cond,
-        s.psi + h * d.psi,
-        s.u + h * d.u,
-        s.v + h * d.v,
-        s.r + h * d.r,
-        delta,
-        n,
-    )
+    let vel = BodyVelocity::new(s.u + h * d.u, s.v + h * d.v, s.r + h * d.r);
+    derivatives(ship, &cond, s.psi + h * d.psi, vel, act)
 }
 
 /// One RK4 step of length `dt` with the actuators in closed form and no kink inside.
@@ -84,10 +75,14 @@ fn rk4_smooth<E: Environment + ?Sized>(
     let (d0, n0) = actuators(ship, s, rudder_cmd, n_cmd, 0.0);
     let (dh, nh) = actuators(ship, s, rudder_cmd, n_cmd, 0.5 * dt);
     let (d1, n1) = actuators(ship, s, rudder_cmd, n_cmd, dt);
-    let k1 = rhs(ship, env, s, &zero, 0.0, d0, n0);
-    let k2 = rhs(ship, env, s, &k1, 0.5 * dt, dh, nh);
-    let k3 = rhs(ship, env, s, &k2, 0.5 * dt, dh, nh);
-    let k4 = rhs(ship, env, s, &k3, dt, d1, n1);
+    // sin δ and cos δ once per distinct rudder angle (one per step while the rudder rests).
+    let a0 = Actuators::new(d0, n0);
+    let ah = a0.at(dh, nh);
+    let a1 = ah.at(d1, n1);
+    let k1 = rhs(ship, env, s, &zero, 0.0, &a0);
+    let k2 = rhs(ship, env, s, &k1, 0.5 * dt, &ah);
+    let k3 = rhs(ship, env, s, &k2, 0.5 * dt, &ah);
+    let k4 = rhs(ship, env, s, &k3, dt, &a1);
     let w = dt / 6.0;
     ShipState {
         t: s.t + dt,
@@ -159,5 +154,5 @@ pub fn state_derivative<E: Environment + ?Sized>(ship: &Ship, env: &E, s: &ShipS
     if let Some(g) = env.current_gradient(s.t, s.x, s.y) {
         cond.current_gradient = g;
     }
-    derivatives(ship, &cond, s.psi, s.u, s.v, s.r, s.delta, s.n)
+    derivatives(ship, &cond, s.psi, s.velocity(), &s.actuators())
 }

@@ -47,4 +47,4 @@ pub mod units;
 
 pub use error::{Error, Result};
 pub use ship::{Ship, ShipFile};
-pub use state::{Orders, ShipState, StateDot};
+pub use state::{Actuators, BodyVelocity, Orders, ShipState, StateDot};

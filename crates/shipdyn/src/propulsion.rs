@@ -10,7 +10,7 @@ use crate::dynamics::forces;
 use crate::environment::Conditions;
 use crate::error::{Error, Result};
 use crate::ship::Ship;
-use crate::state::ShipState;
+use crate::state::{Actuators, BodyVelocity, ShipState};
 use crate::trajectory::Trajectory;
 
 /// Power and fuel at one instant.
@@ -29,7 +29,7 @@ pub struct PowerPoint {
 /// Power at state `s` in conditions `cond`, or `None` when the ship lacks K_Q or an engine.
 pub fn power(ship: &Ship, cond: &Conditions, s: &ShipState) -> Option<PowerPoint> {
     let engine = ship.engine.as_ref()?;
-    let f = forces(ship, cond, s.psi, s.u, s.v, s.r, s.delta, s.n);
+    let f = forces(ship, cond, s.psi, s.velocity(), &s.actuators());
     let kq = ship.propeller_model().torque_coefficient(f.prop_state.j)?;
     let dp = ship.particulars.prop_diameter;
     let torque = ship.particulars.rho * s.n * s.n.abs() * dp.powi(5) * kq;
@@ -92,7 +92,12 @@ pub fn rps_for_speed(ship: &Ship, u: f64, cond: &Conditions, psi: f64) -> Result
     if !(u.is_finite() && u > 0.0) {
         return Err(Error::invalid("speed", u, "expected a speed > 0"));
     }
-    let x_total = |n: f64| forces(ship, cond, psi, u, 0.0, 0.0, 0.0, n).total().x;
+    let vel = BodyVelocity::new(u, 0.0, 0.0);
+    let x_total = |n: f64| {
+        forces(ship, cond, psi, vel, &Actuators::new(0.0, n))
+            .total()
+            .x
+    };
     let mut lo = 0.0;
     let mut hi = u / ship.particulars.prop_diameter;
     let mut iter = 0;

@@ -19,6 +19,7 @@ use crate::forces::mmg::{MmgHull, MmgHullCoefficients, MmgPropeller, MmgRudder};
 use crate::forces::waves::{WaveParams, WavesFile};
 use crate::forces::wind::{WindAreas, WindFile};
 use crate::forces::{HullModel, PropellerModel, RudderModel};
+use crate::state::{Actuators, BodyVelocity};
 use crate::units;
 
 /// Built-in ships: (name, TOML text).
@@ -551,9 +552,9 @@ impl Ship {
     #[inline]
     pub fn hull_forces(&self, u: f64, v: f64, r: f64) -> crate::forces::Forces {
         match &self.hull {
-            Hull::Mmg(h) => h.hull_forces(u, v, r),
-            Hull::Empirical(h) => h.hull_forces(u, v, r),
-            Hull::Kijima(h) => h.hull_forces(u, v, r),
+            Hull::Mmg(h) => h.hull_forces(BodyVelocity::new(u, v, r)),
+            Hull::Empirical(h) => h.hull_forces(BodyVelocity::new(u, v, r)),
+            Hull::Kijima(h) => h.hull_forces(BodyVelocity::new(u, v, r)),
         }
     }
 
@@ -567,8 +568,10 @@ impl Ship {
         n: f64,
     ) -> crate::forces::PropellerState {
         match &self.propeller {
-            Propeller::Mmg(m) => m.propeller(&self.particulars, u, v, r, n),
-            Propeller::Empirical(e) => e.propeller(&self.particulars, u, v, r, n),
+            Propeller::Mmg(m) => m.propeller(&self.particulars, BodyVelocity::new(u, v, r), n),
+            Propeller::Empirical(e) => {
+                e.propeller(&self.particulars, BodyVelocity::new(u, v, r), n)
+            }
         }
     }
 
@@ -580,13 +583,13 @@ impl Ship {
         }
     }
 
-    /// All force sources from a precomputed motion: (hull, propeller state, rudder).
+    /// All force sources from a precomputed motion and the actual actuators: (hull, propeller
+    /// state, rudder).
     #[inline]
     pub fn forces_motion(
         &self,
         m: &crate::forces::Motion,
-        delta: f64,
-        n: f64,
+        act: &Actuators,
     ) -> (
         crate::forces::Forces,
         crate::forces::PropellerState,
@@ -598,12 +601,12 @@ impl Ship {
             Hull::Kijima(h) => h.hull_forces_motion(m),
         };
         let prop = match &self.propeller {
-            Propeller::Mmg(pm) => pm.propeller_motion(&self.particulars, m, n),
-            Propeller::Empirical(pe) => pe.propeller_motion(&self.particulars, m, n),
+            Propeller::Mmg(pm) => pm.propeller_motion(&self.particulars, m, act.n()),
+            Propeller::Empirical(pe) => pe.propeller_motion(&self.particulars, m, act.n()),
         };
         let rudder = match &self.rudder {
-            Rudder::Mmg(rm) => rm.rudder_forces_motion(&self.particulars, m, delta, &prop),
-            Rudder::Empirical(re) => re.rudder_forces_motion(&self.particulars, m, delta, &prop),
+            Rudder::Mmg(rm) => rm.rudder_forces_motion(&self.particulars, m, act, &prop),
+            Rudder::Empirical(re) => re.rudder_forces_motion(&self.particulars, m, act, &prop),
         };
         (hull, prop, rudder)
     }
@@ -619,8 +622,12 @@ impl Ship {
         prop: &crate::forces::PropellerState,
     ) -> crate::forces::Forces {
         match &self.rudder {
-            Rudder::Mmg(m) => m.rudder_forces(&self.particulars, u, v, r, delta, prop),
-            Rudder::Empirical(e) => e.rudder_forces(&self.particulars, u, v, r, delta, prop),
+            Rudder::Mmg(m) => {
+                m.rudder_forces(&self.particulars, BodyVelocity::new(u, v, r), delta, prop)
+            }
+            Rudder::Empirical(e) => {
+                e.rudder_forces(&self.particulars, BodyVelocity::new(u, v, r), delta, prop)
+            }
         }
     }
 

@@ -44,7 +44,9 @@ impl XorShift {
 fn check(ship: &Ship, name: &str, u: f64, v: f64, r: f64, delta: f64, n: f64) {
     let p = &ship.particulars;
     let l = p.lpp;
-    let b = shipdyn::dynamics::forces(ship, &Default::default(), 0.0, u, v, r, delta, n);
+    let vel = shipdyn::BodyVelocity::new(u, v, r);
+    let act = shipdyn::Actuators::new(delta, n);
+    let b = shipdyn::dynamics::forces(ship, &Default::default(), 0.0, vel, &act);
     let what = format!("{name}: u {u:.4}, v {v:.4}, r {r:.6}, delta {delta:.3}, n {n:.4}");
     for (part, f) in [
         ("hull", b.hull),
@@ -78,7 +80,7 @@ fn check(ship: &Ship, name: &str, u: f64, v: f64, r: f64, delta: f64, n: f64) {
         "{what}: rudder {rf:?} beyond {rud:.3e}"
     );
     // The right-hand side is finite too.
-    let sd = shipdyn::dynamics::derivatives(ship, &Default::default(), 0.0, u, v, r, delta, n);
+    let sd = shipdyn::dynamics::derivatives(ship, &Default::default(), 0.0, vel, &act);
     assert!(
         sd.u.is_finite() && sd.v.is_finite() && sd.r.is_finite(),
         "{what}: derivatives {sd:?}"

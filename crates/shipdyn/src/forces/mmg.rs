@@ -10,6 +10,7 @@ use serde::Deserialize;
 use super::{Forces, HullModel, Motion, PropellerModel, PropellerState, RudderModel};
 use crate::error::{Error, Result};
 use crate::ship::Particulars;
+use crate::state::{Actuators, BodyVelocity};
 
 fn check_finite(block: &str, fields: &[(&str, f64)]) -> Result<()> {
     for (name, v) in fields {
@@ -137,8 +138,8 @@ impl HullModel for MmgHull {
     /// X'_H = −R'_0 + X'_vv v'² + X'_vr v' r' + X'_rr r'² + X'_vvvv v'⁴,
     /// Y'_H = Y'_v v' + Y'_r r' + Y'_vvv v'³ + Y'_vvr v'² r' + Y'_vrr v' r'² + Y'_rrr r'³, N'_H alike.
     #[inline]
-    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
-        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
+    fn hull_forces(&self, vel: BodyVelocity) -> Forces {
+        self.hull_forces_motion(&Motion::from_velocity(vel, self.lpp))
     }
 
     /// Evaluated at [`Motion::hull_scaling`]: the polynomial as published while |r'| ≤ 2, with
@@ -146,7 +147,7 @@ impl HullModel for MmgHull {
     #[inline]
     fn hull_forces_motion(&self, m: &Motion) -> Forces {
         let c = &self.c;
-        let Some(s) = m.hull_scaling(self.lpp) else {
+        let Some(s) = m.hull_scaling() else {
             return Forces::default();
         };
         let vp = s.v_prime;
@@ -332,12 +333,12 @@ impl RudderModel for MmgRudder {
         &self,
         p: &Particulars,
         m: &Motion,
-        delta: f64,
+        act: &Actuators,
         prop: &PropellerState,
     ) -> Forces {
         // The speed and r' of the prime system, floored as for the hull when |r'| > R'_max
         // (identical below), so that v_R stays finite as U → 0 in a turn.
-        let Some(s) = m.hull_scaling(p.lpp) else {
+        let Some(s) = m.hull_scaling() else {
             return Forces::default();
         };
         let u = m.u;
@@ -374,7 +375,7 @@ impl RudderModel for MmgRudder {
         };
         // F_N = ½ ρ A_R f_α U_R² sin(δ − φ) with tan φ = v_R/u_R, expanded so that no inverse
         // trigonometric function is needed: U_R² sin(δ − φ) = U_R (u_R sin δ − v_R cos δ).
-        let (sd, cd) = delta.sin_cos();
+        let (sd, cd) = act.sin_cos_delta();
         let big_u_r = (u_r * u_r + v_r * v_r).sqrt();
         let f_n = 0.5 * p.rho * p.rudder_area * self.f_alpha * big_u_r * (u_r * sd - v_r * cd);
         let x_r = self.xr_prime * p.lpp;

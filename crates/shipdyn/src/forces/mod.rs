@@ -14,6 +14,7 @@ pub mod wind;
 use std::ops::{Add, AddAssign};
 
 use crate::ship::Particulars;
+use crate::state::{Actuators, BodyVelocity};
 
 /// Surge force, sway force and yaw moment about midship.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -65,7 +66,7 @@ pub struct PropellerState {
 }
 
 /// Water-relative motion with the quantities every force model needs, computed once per
-/// right-hand-side evaluation.
+/// right-hand-side evaluation (the hull scaling included, shared by hull and rudder).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Motion {
     /// Surge velocity \[m/s\].
@@ -80,6 +81,7 @@ pub struct Motion {
     pub beta: f64,
     /// Non-dimensional yaw rate r' = r L / U (0 when U = 0).
     pub r_prime: f64,
+    scaling: Option<HullScaling>,
 }
 
 impl Motion {
@@ -87,7 +89,7 @@ impl Motion {
     #[inline]
     pub fn new(u: f64, v: f64, r: f64, lpp: f64) -> Motion {
         let speed = (u * u + v * v).sqrt();
-        if speed > 0.0 {
+        let mut m = if speed > 0.0 {
             Motion {
                 u,
                 v,
@@ -95,6 +97,7 @@ impl Motion {
                 speed,
                 beta: crate::fastmath::atan2(-v, u),
                 r_prime: r * lpp / speed,
+                scaling: None,
             }
         } else {
             Motion {
@@ -103,7 +106,21 @@ impl Motion {
                 r,
                 ..Default::default()
             }
-        }
+        };
+        m.scaling = m.compute_scaling(lpp);
+        m
+    }
+
+    /// [`Motion::new`] from a [`BodyVelocity`].
+    #[inline]
+    pub fn from_velocity(vel: BodyVelocity, lpp: f64) -> Motion {
+        Motion::new(vel.u, vel.v, vel.r, lpp)
+    }
+
+    /// The water-relative body velocity.
+    #[inline]
+    pub fn velocity(&self) -> BodyVelocity {
+        BodyVelocity::new(self.u, self.v, self.r)
     }
 }
 
@@ -127,7 +144,8 @@ pub struct HullScaling {
 impl Motion {
     /// Scaling for the hull polynomials (MMG, empirical, Kijima): (U, v/U, rL/U) while
     /// |r'| ≤ [`R_PRIME_MAX`] — bit for bit the usual prime system — and (U_s, v/U_s, ±R'_max)
-    /// with U_s = |r| L / R'_max beyond, including U = 0 with r ≠ 0.
+    /// with U_s = |r| L / R'_max beyond, including U = 0 with r ≠ 0. Computed once in
+    /// [`Motion::new`] (for the length given there) and shared by the hull and rudder models.
     ///
     /// Why: every term of the polynomials is U² × (v'ⁱ r'ʲ); the cubic r'³ term is r³L³/U and
     /// grows without bound as U → 0 at a finite yaw rate (the "1/U" of the cubic form). With
@@ -135,7 +153,12 @@ impl Motion {
     /// in still water, and stay finite and continuous (the two branches agree at
     /// |r'| = R'_max). `None` when the ship neither moves nor turns (all hull forces vanish).
     #[inline]
-    pub fn hull_scaling(&self, lpp: f64) -> Option<HullScaling> {
+    pub fn hull_scaling(&self) -> Option<HullScaling> {
+        self.scaling
+    }
+
+    #[inline]
+    fn compute_scaling(&self, lpp: f64) -> Option<HullScaling> {
         if self.speed > 0.0 && self.r_prime.abs() <= R_PRIME_MAX {
             Some(HullScaling {
                 speed: self.speed,
@@ -186,12 +209,12 @@ impl PropellerState {
 
 /// Hull forces from the water-relative motion.
 pub trait HullModel {
-    /// Hull forces at surge `u`, midship sway `v` \[m/s\] and yaw rate `r` \[rad/s\].
-    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces;
+    /// Hull forces at the water-relative body velocity `vel`.
+    fn hull_forces(&self, vel: BodyVelocity) -> Forces;
     /// Hull forces from a precomputed [`Motion`] (override to reuse U, β, r').
     #[inline]
     fn hull_forces_motion(&self, m: &Motion) -> Forces {
-        self.hull_forces(m.u, m.v, m.r)
+        self.hull_forces(m.velocity())
     }
 }
 
@@ -199,10 +222,11 @@ pub trait HullModel {
 pub trait PropellerModel {
     /// Propeller state at propeller speed `n` \[rev/s\] from a precomputed [`Motion`].
     fn propeller_motion(&self, p: &Particulars, m: &Motion, n: f64) -> PropellerState;
-    /// Propeller state at water-relative (`u`, `v`, `r`) and propeller speed `n` \[rev/s\].
+    /// Propeller state at the water-relative body velocity `vel` and propeller speed `n`
+    /// \[rev/s\].
     #[inline]
-    fn propeller(&self, p: &Particulars, u: f64, v: f64, r: f64, n: f64) -> PropellerState {
-        self.propeller_motion(p, &Motion::new(u, v, r, p.lpp), n)
+    fn propeller(&self, p: &Particulars, vel: BodyVelocity, n: f64) -> PropellerState {
+        self.propeller_motion(p, &Motion::from_velocity(vel, p.lpp), n)
     }
     /// Open-water torque coefficient K_Q(J), if the model has one (default: none).
     fn torque_coefficient(&self, _j: f64) -> Option<f64> {
@@ -212,27 +236,29 @@ pub trait PropellerModel {
 
 /// Rudder forces.
 pub trait RudderModel {
-    /// Rudder forces at actual rudder angle `delta` \[rad\] (positive = starboard turn) from a
+    /// Rudder forces at the actual rudder angle of `act` (positive = starboard turn) from a
     /// precomputed [`Motion`].
     fn rudder_forces_motion(
         &self,
         p: &Particulars,
         m: &Motion,
-        delta: f64,
+        act: &Actuators,
         prop: &PropellerState,
     ) -> Forces;
-    /// Rudder forces at water-relative (`u`, `v`, `r`) and rudder angle `delta` \[rad\].
+    /// Rudder forces at the water-relative body velocity `vel` and rudder angle `delta` \[rad\].
     #[inline]
-    #[allow(clippy::too_many_arguments)]
     fn rudder_forces(
         &self,
         p: &Particulars,
-        u: f64,
-        v: f64,
-        r: f64,
+        vel: BodyVelocity,
         delta: f64,
         prop: &PropellerState,
     ) -> Forces {
-        self.rudder_forces_motion(p, &Motion::new(u, v, r, p.lpp), delta, prop)
+        self.rudder_forces_motion(
+            p,
+            &Motion::from_velocity(vel, p.lpp),
+            &Actuators::new(delta, prop.n),
+            prop,
+        )
     }
 }

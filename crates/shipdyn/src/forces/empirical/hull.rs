@@ -8,6 +8,7 @@ use super::lee::AnkudinovLeeDerivatives;
 use crate::error::{Error, Result};
 use crate::forces::{Forces, HullModel, Motion};
 use crate::ship::{AddedMasses, Particulars};
+use crate::state::BodyVelocity;
 
 /// The paper's hydrodynamic derivatives, non-dimensional in its prime system (L² scaling for
 /// forces, L³ for moments; see the module doc), computed from L = L_pp, B, T, C_B only.
@@ -280,15 +281,15 @@ impl EmpiricalHull {
 
 impl HullModel for EmpiricalHull {
     #[inline]
-    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
-        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
+    fn hull_forces(&self, vel: BodyVelocity) -> Forces {
+        self.hull_forces_motion(&Motion::from_velocity(vel, self.lpp))
     }
 
     #[inline]
     fn hull_forces_motion(&self, m: &Motion) -> Forces {
         // U, v', r' of the prime system, with the speed floored at |r| L / R'_max for very
         // tight turns at low speed (see `Motion::hull_scaling`).
-        let Some(s) = m.hull_scaling(self.lpp) else {
+        let Some(s) = m.hull_scaling() else {
             return Forces::default();
         };
         let d = &self.d;

@@ -25,6 +25,7 @@ use super::hull::EmpiricalHull;
 use crate::error::Result;
 use crate::forces::{Forces, HullModel, Motion};
 use crate::ship::{AddedMasses, Particulars};
+use crate::state::BodyVelocity;
 
 use std::f64::consts::PI;
 
@@ -132,8 +133,8 @@ impl KijimaHull {
 
 impl HullModel for KijimaHull {
     #[inline]
-    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
-        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
+    fn hull_forces(&self, vel: BodyVelocity) -> Forces {
+        self.hull_forces_motion(&Motion::from_velocity(vel, self.lpp))
     }
 
     /// Kijima's polynomial at β = atan2(−v, |u|) (the drift angle mirrored for a ship moving
@@ -143,7 +144,7 @@ impl HullModel for KijimaHull {
     #[inline]
     fn hull_forces_motion(&self, m: &Motion) -> Forces {
         let x = self.base.surge_force(m.u, m.v, m.r);
-        let Some(s) = m.hull_scaling(self.lpp) else {
+        let Some(s) = m.hull_scaling() else {
             return Forces { x, y: 0.0, n: 0.0 };
         };
         let c = &self.k;

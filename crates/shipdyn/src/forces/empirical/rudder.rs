@@ -7,6 +7,7 @@ use super::check_range;
 use crate::error::{Error, Result};
 use crate::forces::{Forces, Motion, PropellerState, RudderModel};
 use crate::ship::Particulars;
+use crate::state::Actuators;
 
 use std::f64::consts::PI;
 
@@ -296,11 +297,12 @@ impl RudderModel for EmpiricalRudder {
         &self,
         p: &Particulars,
         m: &Motion,
-        delta: f64,
+        act: &Actuators,
         prop: &PropellerState,
     ) -> Forces {
+        let delta = act.delta();
         // Floored as for the hull when |r'| > R'_max (identical below): finite v_R as U → 0.
-        let Some(sc) = m.hull_scaling(p.lpp) else {
+        let Some(sc) = m.hull_scaling() else {
             return Forces::default();
         };
         // Beyond the floor β → −v/U_s, as in the MMG rudder (bounded lateral inflow).
@@ -325,7 +327,7 @@ impl RudderModel for EmpiricalRudder {
         let u_r = self.epsilon * (self.eta * u_slip * u_slip + (1.0 - self.eta) * u_a * u_a).sqrt();
         let alpha_r = delta - v_r.atan2(u_r);
         let f_n = self.half_rho_ar_falpha * (u_r * u_r + v_r * v_r) * alpha_r.sin();
-        let (sd, cd) = delta.sin_cos();
+        let (sd, cd) = act.sin_cos_delta();
         Forces {
             x: -(1.0 - self.t_r) * f_n * sd,
             y: -(1.0 + self.a_h) * f_n * cd,
