@@ -1,5 +1,6 @@
-//! Physics-core benchmarks: one right-hand-side evaluation, one RK4 step, and one full-scale
-//! KVLCC2 35° turning circle to 360° of heading change.
+//! Physics-core benchmarks: one right-hand-side evaluation (KVLCC2, and per hull model: MMG,
+//! empirical, Kijima), one RK4 step, and one full-scale KVLCC2 35° turning circle to 360° of
+//! heading change at the default step, 16 s and 1 s.
 //!
 //! The turning circle runs at dt = 16 s, the largest step at which the advance is within
 //! 0.001 Lpp of its dt → 0 limit (3.080308 L; 16 s gives 3.080447 L, 32 s gives 3.083845 L:
@@ -34,13 +35,39 @@ fn bench(c: &mut Criterion) {
             derivatives(black_box(&ship), &cond, s.psi, s.velocity(), &s.actuators())
         })
     });
+    // One evaluation per hull model (full scale, a state of a 35° turn: U ≈ 0.8 V, drift,
+    // yaw), sin/cos of the rudder angle computed in each call.
+    let mut g = c.benchmark_group("rhs_per_hull_model");
+    for name in ["kvlcc2", "kvlcc2-empirical", "kvlcc2-kijima"] {
+        let hull = Ship::load(name, "full").expect("built-in ship");
+        let u0 = hull.particulars.approach_speed;
+        let nn = hull.self_propulsion_rps(u0).expect("self-propulsion");
+        let st = ShipState {
+            u: 0.8 * u0,
+            v: -0.1 * u0,
+            r: 0.3 * u0 / hull.particulars.lpp,
+            psi: 0.3,
+            delta: 0.61,
+            n: nn,
+            ..Default::default()
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let s = black_box(&st);
+                derivatives(black_box(&hull), &cond, s.psi, s.velocity(), &s.actuators())
+            })
+        });
+    }
+    g.finish();
     let orders = Orders { rudder: 0.4, n };
     c.bench_function("rk4_step", |b| {
         b.iter(|| step(black_box(&ship), &Calm, black_box(&s), &orders, 1.0))
     });
-    for dt in [16.0, 1.0] {
+    // The 35° turn at the manoeuvre default step (front::report::default_dt), 16 s and 1 s.
+    let default_full = front::report::default_dt(&ship);
+    for dt in [default_full, 16.0, 1.0] {
         let settings = TurningSettings::new(35f64.to_radians(), dt);
-        c.bench_function(&format!("turning_circle_35deg_360deg_dt{dt}s"), |b| {
+        c.bench_function(&format!("turning_circle_35deg_360deg_dt{dt:.3}s"), |b| {
             b.iter(|| turning_circle(black_box(&ship), &Calm, &settings).expect("turn"))
         });
     }
@@ -65,5 +92,42 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+/// 1 000 turning circles of the KVLCC2 model (rudder ±10…35°, 1.5…3.0 kn, a fixed pseudo-random
+/// sample) through `front::batch::turning_circles` on pools of 1 and 2 threads.
+fn batch(c: &mut Criterion) {
+    let model = Ship::load("kvlcc2", "model").expect("built-in ship");
+    let mut x = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut rudder = Vec::new();
+    let mut speed = Vec::new();
+    for _ in 0..1000 {
+        let side = if next() < 0.5 { -1.0 } else { 1.0 };
+        rudder.push(side * (10.0 + 25.0 * next()));
+        speed.push(1.5 + 1.5 * next());
+    }
+    let mut g = c.benchmark_group("turning_circles_batch_1000");
+    g.sample_size(10);
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("thread pool");
+        g.bench_function(format!("{threads}_threads"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    front::batch::turning_circles(&model, &Calm, &rudder, &speed, None)
+                        .expect("batch")
+                })
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, batch);
 criterion_main!(benches);

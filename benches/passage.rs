@@ -1,6 +1,7 @@
 //! Scenario-level benchmarks: one cost evaluation of the Bosporus passage (KVLCC2, 540 s,
 //! dt = 2 s, 18 held rudder orders) and the whole default matrix of scenarios/bosporus.toml
-//! (6 cases × 2 optimisers) on the global rayon pool; one Hooke–Jeeves run (lattice, from the
+//! (6 cases × 2 optimisers) on pools of 1 and 2 threads; one evaluation through the prefix-state
+//! cache when only the last order changed; one portfolio search of the first case; one Hooke–Jeeves run (lattice, from the
 //! pilot schedule, sequential) with the plain objective and with the prefix-state cache
 //! (`passage::optim::StagedCache`).
 
@@ -22,6 +23,22 @@ fn bench(c: &mut Criterion) {
     c.bench_function("passage_cost_evaluation", |b| {
         b.iter(|| passage.cost(black_box(&orders)))
     });
+    // One evaluation through the prefix cache when only the last held order changed (what a
+    // coordinate search mostly asks): the first 17 of 18 stages resume from the cache.
+    {
+        let cache = passage::optim::StagedCache::new(&passage, 8);
+        let mut a = orders.clone();
+        let last = a.len() - 1;
+        let (x0, x1) = (a[last], a[last] + 5.0);
+        let mut flip = false;
+        c.bench_function("passage_cost_evaluation_prefix_cached_last_stage", |b| {
+            b.iter(|| {
+                flip = !flip;
+                a[last] = if flip { x1 } else { x0 };
+                cache.cost(black_box(&a))
+            })
+        });
+    }
     let n = passage.orders();
     let bounds = passage::optim::Bounds::uniform(n, -35.0, 35.0).expect("bounds");
     let hj = passage::optim::HookeJeeves {
@@ -43,11 +60,29 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.finish();
+    // One portfolio search of the first case (sequentially inside, as one row of the matrix).
+    let mut g = c.benchmark_group("search");
+    g.sample_size(10);
+    g.bench_function("portfolio_case0", |b| {
+        b.iter(|| {
+            sc.run_case(case, passage::MethodKind::Portfolio)
+                .expect("case")
+        })
+    });
+    g.finish();
+    // The default matrix on a pool of 1 and of 2 threads (results are bit-identical; the ratio
+    // of the two times is the parallel efficiency).
     let mut g = c.benchmark_group("matrix");
     g.sample_size(10);
-    g.bench_function("bosporus_default_matrix", |b| {
-        b.iter(|| sc.run().expect("matrix"))
-    });
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("thread pool");
+        g.bench_function(format!("bosporus_default_matrix_{threads}_threads"), |b| {
+            b.iter(|| pool.install(|| sc.run().expect("matrix")))
+        });
+    }
     g.finish();
 }
 

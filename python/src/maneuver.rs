@@ -11,7 +11,9 @@ use shipdyn::environment::{Conditions, Uniform};
 use front::conditions::UserConditions;
 use front::report::{parse_side, turning, zigzag_test, TurningRequest, ZigzagRequest};
 
-use crate::conv::{ship_arg, to_py, trajectory_dict};
+use numpy::IntoPyArray;
+
+use crate::conv::{f64_vec, ship_arg, to_py, trajectory_dict};
 use crate::errors::{input_error, shipdyn_err};
 use crate::recording::Record;
 
@@ -163,8 +165,105 @@ fn zigzag<'py>(
     report_dict(py, &report, record)
 }
 
+/// Many turning circles at once, in parallel without the GIL (`front::batch`).
+///
+/// ship: a Ship, or a built-in name / TOML path loaded at `scale` (default "full").
+/// rudder_deg: rudder angles [deg], positive = starboard turn, negative = port,
+/// 0 < |rudder_deg| <= the rudder limit; speed_kn: approach speeds (0, 40] [kn] (default: the
+/// ship's), the propeller at its self-propulsion rpm. Either may be a scalar; the two are
+/// broadcast to one 1-D shape. dt_s: time step [s] (default: the ship's manoeuvre step);
+/// threads: workers (default: all cores); the values do not depend on it. Conditions as for
+/// turning_circle.
+///
+/// Returns a dict of float64 arrays, one entry per turn: advance_L, transfer_L,
+/// tactical_diameter_L, steady_diameter_L [Lpp], time_to_90_s, time_to_180_s [s],
+/// speed_loss_ratio [-], propeller_rpm [rpm] (no trajectories, fuel or IMO check).
+#[pyfunction]
+#[pyo3(signature = (
+    ship, rudder_deg, speed_kn = None, scale = None, dt_s = None, threads = None,
+    wind_kn = 0.0, wind_from_deg = 0.0, current_kn = 0.0, current_to_deg = 0.0,
+    wave_hs_m = 0.0, wave_from_deg = 0.0
+))]
+#[allow(clippy::too_many_arguments)]
+fn turning_circles<'py>(
+    py: Python<'py>,
+    ship: &Bound<'py, PyAny>,
+    rudder_deg: &Bound<'py, PyAny>,
+    speed_kn: Option<&Bound<'py, PyAny>>,
+    scale: Option<&str>,
+    dt_s: Option<f64>,
+    threads: Option<usize>,
+    wind_kn: f64,
+    wind_from_deg: f64,
+    current_kn: f64,
+    current_to_deg: f64,
+    wave_hs_m: f64,
+    wave_from_deg: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let ship = ship_arg(ship, scale)?;
+    if threads == Some(0) {
+        return Err(input_error("invalid threads = 0: expected at least 1"));
+    }
+    let np = py.import("numpy")?;
+    let speed: Bound<'py, PyAny> = match speed_kn {
+        Some(s) => s.clone(),
+        None => front::report::approach_speed_kn(&ship)
+            .into_pyobject(py)?
+            .into_any(),
+    };
+    // Broadcast first (a clear InputError if the shapes do not match), then read both.
+    let (r, v) = match np.call_method1("broadcast_arrays", (rudder_deg, &speed)) {
+        Ok(b) => (b.get_item(0)?, b.get_item(1)?),
+        Err(e) => {
+            return Err(input_error(format!(
+                "rudder_deg and speed_kn: shapes do not broadcast ({e})"
+            )))
+        }
+    };
+    let r = f64_vec(
+        &np.call_method1("atleast_1d", (r,))?,
+        "rudder_deg [deg]",
+        false,
+    )?;
+    let v = f64_vec(
+        &np.call_method1("atleast_1d", (v,))?,
+        "speed_kn [kn]",
+        false,
+    )?;
+    let c = conditions(UserConditions {
+        wind_kn,
+        wind_from_deg,
+        current_kn,
+        current_to_deg,
+        wave_hs_m,
+        wave_from_deg,
+    })?;
+    let out = py.detach(|| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.unwrap_or(0))
+            .build()
+            .map_err(|e| shipdyn::Error::invalid("threads", e.to_string(), "cannot start"))?;
+        pool.install(|| front::batch::turning_circles(&ship, &Uniform(c), &r, &v, dt_s))
+    });
+    let out = out.map_err(shipdyn_err)?;
+    let d = PyDict::new(py);
+    d.set_item("advance_L", out.advance_L.into_pyarray(py))?;
+    d.set_item("transfer_L", out.transfer_L.into_pyarray(py))?;
+    d.set_item(
+        "tactical_diameter_L",
+        out.tactical_diameter_L.into_pyarray(py),
+    )?;
+    d.set_item("steady_diameter_L", out.steady_diameter_L.into_pyarray(py))?;
+    d.set_item("time_to_90_s", out.time_to_90_s.into_pyarray(py))?;
+    d.set_item("time_to_180_s", out.time_to_180_s.into_pyarray(py))?;
+    d.set_item("speed_loss_ratio", out.speed_loss_ratio.into_pyarray(py))?;
+    d.set_item("propeller_rpm", out.propeller_rpm.into_pyarray(py))?;
+    Ok(d)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(turning_circle, m)?)?;
+    m.add_function(wrap_pyfunction!(turning_circles, m)?)?;
     m.add_function(wrap_pyfunction!(zigzag, m)?)?;
     Ok(())
 }

@@ -18,6 +18,7 @@
 //! The applications (`passage`, `wop`) validate their scenario files with [`FieldError`]s and
 //! [`Source`]s from here; `shipdyn` opens no file and formats no report.
 
+pub mod batch;
 pub mod columns;
 pub mod conditions;
 pub mod error;

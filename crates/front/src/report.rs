@@ -25,6 +25,11 @@ pub fn parse_side(field: &str, s: &str) -> Result<Side> {
     }
 }
 
+/// The ship's approach speed \[kn\] (the default `speed_kn` of a request).
+pub fn approach_speed_kn(ship: &Ship) -> f64 {
+    units::mps_to_kn(ship.particulars.approach_speed)
+}
+
 /// Default time step: L/V / 40 to two significant digits (1.0 s for full-scale KVLCC2, 0.15 s
 /// for its 7 m model).
 ///
@@ -38,7 +43,7 @@ pub fn default_dt(ship: &Ship) -> f64 {
     (dt / mag).round() * mag
 }
 
-fn resolve_dt(ship: &Ship, dt_s: Option<f64>) -> Result<f64> {
+pub(crate) fn resolve_dt(ship: &Ship, dt_s: Option<f64>) -> Result<f64> {
     match dt_s {
         None => Ok(default_dt(ship)),
         Some(dt) if dt.is_finite() && dt > 0.0 => Ok(dt),

@@ -67,13 +67,28 @@ pub fn forces(
     vel: BodyVelocity,
     act: &Actuators,
 ) -> ForceBreakdown {
+    forces_with(ship, cond, psi, || psi.sin_cos(), vel, act)
+}
+
+/// [`forces`] with (sin ψ, cos ψ) from `sin_cos_psi`, called only when a force needs it (the
+/// wind, for the ship's velocity over ground): the right-hand side passes the values it
+/// computes anyway for the kinematics.
+#[inline]
+fn forces_with(
+    ship: &Ship,
+    cond: &Conditions,
+    psi: f64,
+    sin_cos_psi: impl FnOnce() -> (f64, f64),
+    vel: BodyVelocity,
+    act: &Actuators,
+) -> ForceBreakdown {
     let m = Motion::from_velocity(vel, ship.particulars.lpp);
     let (hull, prop_state, rudder) = ship.forces_motion(&m, act);
     let mut wind = Forces::default();
     if cond.wind_speed > 0.0 {
         if let Some(w) = &ship.wind {
             // Ship velocity over ground in body axes = relative + current.
-            let (s, c) = psi.sin_cos();
+            let (s, c) = sin_cos_psi();
             let cx = cond.current_north * c + cond.current_east * s;
             let cy = -cond.current_north * s + cond.current_east * c;
             wind = w.forces(cond.wind_speed, cond.wind_from, psi, vel.u + cx, vel.v + cy);
@@ -126,10 +141,10 @@ pub fn derivatives(
     vel: BodyVelocity,
     act: &Actuators,
 ) -> StateDot {
-    let f = forces(ship, cond, psi, vel, act).total();
+    let (s, c) = psi.sin_cos();
+    let f = forces_with(ship, cond, psi, || (s, c), vel, act).total();
     let BodyVelocity { u, v, r } = vel;
     let (mut du, mut dv, dr) = accelerations(ship, vel, f);
-    let (s, c) = psi.sin_cos();
     let vn = u * c - v * s;
     let ve = u * s + v * c;
     let g = &cond.current_gradient;

@@ -142,6 +142,34 @@ def turning_circle(
     (see ``Trajectory``).
     """
 
+def turning_circles(
+    ship: ShipLike,
+    rudder_deg: ArrayLike,
+    speed_kn: Optional[ArrayLike] = None,
+    scale: Optional[str] = None,
+    dt_s: Optional[float] = None,
+    threads: Optional[int] = None,
+    wind_kn: float = 0.0,
+    wind_from_deg: float = 0.0,
+    current_kn: float = 0.0,
+    current_to_deg: float = 0.0,
+    wave_hs_m: float = 0.0,
+    wave_from_deg: float = 0.0,
+) -> Dict[str, npt.NDArray[np.float64]]:
+    """Many turning circles at once, in parallel without the GIL.
+
+    ``rudder_deg`` [deg] (positive = starboard turn, negative = port,
+    0 < |rudder_deg| <= the rudder limit) and ``speed_kn`` (0, 40] [kn]
+    (default: the ship's approach speed) are broadcast to one 1-D shape; the
+    propeller runs at its self-propulsion rpm for each speed. ``dt_s``, the
+    conditions and ``scale`` as for ``turning_circle``; ``threads`` workers
+    (default: all cores; the values do not depend on it).
+
+    Returns float64 arrays, one entry per turn: advance_L, transfer_L,
+    tactical_diameter_L, steady_diameter_L [Lpp], time_to_90_s, time_to_180_s
+    [s], speed_loss_ratio [-], propeller_rpm [rpm].
+    """
+
 def zigzag(
     ship: ShipLike,
     rudder_deg: float = 20.0,
