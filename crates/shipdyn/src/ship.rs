@@ -552,9 +552,9 @@ impl Ship {
     #[inline]
     pub fn hull_forces(&self, u: f64, v: f64, r: f64) -> crate::forces::Forces {
         match &self.hull {
-            Hull::Mmg(h) => h.hull_forces(BodyVelocity::new(u, v, r)),
-            Hull::Empirical(h) => h.hull_forces(BodyVelocity::new(u, v, r)),
-            Hull::Kijima(h) => h.hull_forces(BodyVelocity::new(u, v, r)),
+            Hull::Mmg(h) => h.hull_forces(u, v, r),
+            Hull::Empirical(h) => h.hull_forces(u, v, r),
+            Hull::Kijima(h) => h.hull_forces(u, v, r),
         }
     }
 
@@ -568,10 +568,8 @@ impl Ship {
         n: f64,
     ) -> crate::forces::PropellerState {
         match &self.propeller {
-            Propeller::Mmg(m) => m.propeller(&self.particulars, BodyVelocity::new(u, v, r), n),
-            Propeller::Empirical(e) => {
-                e.propeller(&self.particulars, BodyVelocity::new(u, v, r), n)
-            }
+            Propeller::Mmg(m) => m.propeller(&self.particulars, u, v, r, n),
+            Propeller::Empirical(e) => e.propeller(&self.particulars, u, v, r, n),
         }
     }
 

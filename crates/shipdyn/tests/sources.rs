@@ -14,7 +14,7 @@
 use shipdyn::environment::Calm;
 use shipdyn::imo::{check, zigzag_10_first_limit_deg, zigzag_10_second_limit_deg};
 use shipdyn::manoeuvre::{turning_circle, TurningSettings};
-use shipdyn::Ship;
+use shipdyn::{BodyVelocity, Ship};
 
 const G: f64 = 9.80665;
 
@@ -799,7 +799,7 @@ fn mmg_rudder_is_eqs_23_to_46_with_the_paper_set() {
         let s = prop.propeller(p, u, v, r, n);
         let delta: f64 = delta_deg.to_radians();
         let want = mmg_rudder_paper(u, v, r, delta, n, s.one_minus_wp, s.kt);
-        let got = rudder.rudder_forces(p, u, v, r, delta, &s);
+        let got = rudder.rudder_forces(p, BodyVelocity::new(u, v, r), delta, &s);
         let what = format!(
             "rudder at u {u} v {v} r {r} delta {delta_deg} n {n} (J {:.4})",
             s.j
@@ -816,7 +816,7 @@ fn mmg_rudder_is_eqs_23_to_46_with_the_paper_set() {
     let eps = mmg_ref("rudder", "epsilon");
     let u_r = eps * u * s.one_minus_wp;
     let f_n = 0.5 * 1025.0 * 112.5 * mmg_ref("rudder", "f_alpha") * u_r * u_r * delta.sin();
-    let got = rudder.rudder_forces(p, u, 0.0, 0.0, delta, &s);
+    let got = rudder.rudder_forces(p, BodyVelocity::new(u, 0.0, 0.0), delta, &s);
     close(
         got.y,
         -(1.0 + mmg_ref("rudder", "aH")) * f_n * delta.cos(),
@@ -826,7 +826,7 @@ fn mmg_rudder_is_eqs_23_to_46_with_the_paper_set() {
     // code scales the rudder inflow with the hull's speed and has none there.
     let s = prop.propeller(p, 0.0, 0.0, 0.0, 0.0);
     assert_eq!(
-        rudder.rudder_forces(p, 0.0, 0.0, 0.0, delta, &s),
+        rudder.rudder_forces(p, BodyVelocity::new(0.0, 0.0, 0.0), delta, &s),
         shipdyn::forces::Forces::default()
     );
     // Beyond the hull floor (|r'| = 14 > 2): U_s = |r| L / 2 and the drift angle replaced by
@@ -841,7 +841,7 @@ fn mmg_rudder_is_eqs_23_to_46_with_the_paper_set() {
     let alpha = delta - (v_r / u_r).atan();
     let f_n =
         0.5 * 1025.0 * 112.5 * mmg_ref("rudder", "f_alpha") * (u_r * u_r + v_r * v_r) * alpha.sin();
-    let got = rudder.rudder_forces(p, u, v, r, delta, &s);
+    let got = rudder.rudder_forces(p, BodyVelocity::new(u, v, r), delta, &s);
     close(
         got.y,
         -(1.0 + mmg_ref("rudder", "aH")) * f_n * delta.cos(),

@@ -10,7 +10,7 @@ use serde::Deserialize;
 use super::{Forces, HullModel, Motion, PropellerModel, PropellerState, RudderModel};
 use crate::error::{Error, Result};
 use crate::ship::Particulars;
-use crate::state::{Actuators, BodyVelocity};
+use crate::state::Actuators;
 
 fn check_finite(block: &str, fields: &[(&str, f64)]) -> Result<()> {
     for (name, v) in fields {
@@ -138,8 +138,8 @@ impl HullModel for MmgHull {
     /// X'_H = −R'_0 + X'_vv v'² + X'_vr v' r' + X'_rr r'² + X'_vvvv v'⁴,
     /// Y'_H = Y'_v v' + Y'_r r' + Y'_vvv v'³ + Y'_vvr v'² r' + Y'_vrr v' r'² + Y'_rrr r'³, N'_H alike.
     #[inline]
-    fn hull_forces(&self, vel: BodyVelocity) -> Forces {
-        self.hull_forces_motion(&Motion::from_velocity(vel, self.lpp))
+    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
+        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
     }
 
     /// Evaluated at [`Motion::hull_scaling`]: the polynomial as published while |r'| ≤ 2, with

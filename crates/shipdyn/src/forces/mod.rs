@@ -209,12 +209,12 @@ impl PropellerState {
 
 /// Hull forces from the water-relative motion.
 pub trait HullModel {
-    /// Hull forces at the water-relative body velocity `vel`.
-    fn hull_forces(&self, vel: BodyVelocity) -> Forces;
+    /// Hull forces at surge `u`, midship sway `v` \[m/s\] and yaw rate `r` \[rad/s\].
+    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces;
     /// Hull forces from a precomputed [`Motion`] (override to reuse U, β, r').
     #[inline]
     fn hull_forces_motion(&self, m: &Motion) -> Forces {
-        self.hull_forces(m.velocity())
+        self.hull_forces(m.u, m.v, m.r)
     }
 }
 
@@ -222,11 +222,10 @@ pub trait HullModel {
 pub trait PropellerModel {
     /// Propeller state at propeller speed `n` \[rev/s\] from a precomputed [`Motion`].
     fn propeller_motion(&self, p: &Particulars, m: &Motion, n: f64) -> PropellerState;
-    /// Propeller state at the water-relative body velocity `vel` and propeller speed `n`
-    /// \[rev/s\].
+    /// Propeller state at water-relative (`u`, `v`, `r`) and propeller speed `n` \[rev/s\].
     #[inline]
-    fn propeller(&self, p: &Particulars, vel: BodyVelocity, n: f64) -> PropellerState {
-        self.propeller_motion(p, &Motion::from_velocity(vel, p.lpp), n)
+    fn propeller(&self, p: &Particulars, u: f64, v: f64, r: f64, n: f64) -> PropellerState {
+        self.propeller_motion(p, &Motion::new(u, v, r, p.lpp), n)
     }
     /// Open-water torque coefficient K_Q(J), if the model has one (default: none).
     fn torque_coefficient(&self, _j: f64) -> Option<f64> {

@@ -8,7 +8,6 @@ use super::lee::AnkudinovLeeDerivatives;
 use crate::error::{Error, Result};
 use crate::forces::{Forces, HullModel, Motion};
 use crate::ship::{AddedMasses, Particulars};
-use crate::state::BodyVelocity;
 
 /// The paper's hydrodynamic derivatives, non-dimensional in its prime system (L² scaling for
 /// forces, L³ for moments; see the module doc), computed from L = L_pp, B, T, C_B only.
@@ -281,8 +280,8 @@ impl EmpiricalHull {
 
 impl HullModel for EmpiricalHull {
     #[inline]
-    fn hull_forces(&self, vel: BodyVelocity) -> Forces {
-        self.hull_forces_motion(&Motion::from_velocity(vel, self.lpp))
+    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
+        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
     }
 
     #[inline]

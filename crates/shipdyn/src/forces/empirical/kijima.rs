@@ -25,7 +25,6 @@ use super::hull::EmpiricalHull;
 use crate::error::Result;
 use crate::forces::{Forces, HullModel, Motion};
 use crate::ship::{AddedMasses, Particulars};
-use crate::state::BodyVelocity;
 
 use std::f64::consts::PI;
 
@@ -133,8 +132,8 @@ impl KijimaHull {
 
 impl HullModel for KijimaHull {
     #[inline]
-    fn hull_forces(&self, vel: BodyVelocity) -> Forces {
-        self.hull_forces_motion(&Motion::from_velocity(vel, self.lpp))
+    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
+        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
     }
 
     /// Kijima's polynomial at β = atan2(−v, |u|) (the drift angle mirrored for a ship moving
