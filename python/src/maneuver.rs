@@ -14,7 +14,7 @@ use front::report::{parse_side, turning, zigzag_test, TurningRequest, ZigzagRequ
 use numpy::IntoPyArray;
 
 use crate::conv::{f64_vec, ship_arg, to_py, trajectory_dict};
-use crate::errors::{input_error, shipdyn_err};
+use crate::errors::{front_err, input_error, shipdyn_err};
 use crate::recording::Record;
 
 /// The conditions of the keyword arguments (ranges of `front::conditions`).
@@ -192,7 +192,7 @@ fn turning_circles<'py>(
     speed_kn: Option<&Bound<'py, PyAny>>,
     scale: Option<&str>,
     dt_s: Option<f64>,
-    threads: Option<usize>,
+    threads: Option<i64>,
     wind_kn: f64,
     wind_from_deg: f64,
     current_kn: f64,
@@ -201,9 +201,7 @@ fn turning_circles<'py>(
     wave_from_deg: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let ship = ship_arg(ship, scale)?;
-    if threads == Some(0) {
-        return Err(input_error("invalid threads = 0: expected at least 1"));
-    }
+    let threads = front::threads("threads", threads).map_err(front_err)?;
     let np = py.import("numpy")?;
     let speed: Bound<'py, PyAny> = match speed_kn {
         Some(s) => s.clone(),
@@ -240,7 +238,7 @@ fn turning_circles<'py>(
     })?;
     let out = py.detach(|| {
         let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.unwrap_or(0))
+            .num_threads(threads)
             .build()
             .map_err(|e| shipdyn::Error::invalid("threads", e.to_string(), "cannot start"))?;
         pool.install(|| front::batch::turning_circles(&ship, &Uniform(c), &r, &v, dt_s))
