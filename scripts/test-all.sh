@@ -27,7 +27,8 @@ echo "== mutants on the lines changed since the previous main commit"
 # cargo-mutants over the lines of the force, limit and formula files (scripts/mutants.sh FILES)
 # that this commit changed; a missed mutant fails CI. The base is MUTANTS_BASE, else HEAD~1
 # when HEAD is on main, else the merge base with main. Costs nothing when none of those files
-# changed; otherwise one incremental release build and test run per mutant, capped by
+# changed; otherwise one incremental release build (CARGO_INCREMENTAL=1, the dependencies
+# reused from the release build above) and one test run per mutant, capped by
 # MUTANTS_BUDGET_S (default 600 s; see MUTANTS.md). Skipped, saying why, where cargo-mutants
 # is not installed: installing it (`cargo install --locked cargo-mutants@27.1.0`) takes
 # longer than this step is allowed, so CI machines that want the step preinstall it.
@@ -44,7 +45,7 @@ else
     else
         base="$(git merge-base HEAD main)"
     fi
-    MUTANTS_PROFILE=release MUTANTS_BUDGET_S="${MUTANTS_BUDGET_S:-600}" \
+    CARGO_INCREMENTAL=1 MUTANTS_PROFILE=release MUTANTS_BUDGET_S="${MUTANTS_BUDGET_S:-600}" \
         scripts/mutants.sh --in-diff "$base"
 fi
 echo "== python wheel + pytest"
