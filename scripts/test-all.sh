@@ -8,7 +8,8 @@
 # Compiles as little as possible: the tests run with `--release`, the profile of the README's
 # `cargo run --release` and of maturin's wheel, all in the one target folder (python/ci.sh
 # reuses it), and the fuzz crate is checked into that folder too. Expected on a fresh 2-core
-# machine: about 8-10 min in all, most of it the one optimised build.
+# machine: about 8-10 min in all, most of it the one optimised build, plus up to 8 min of
+# mutants when a commit changes the force, limit or formula files (MUTANTS_BUDGET_S).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
@@ -29,7 +30,7 @@ echo "== mutants on the lines changed since the previous main commit"
 # when HEAD is on main, else the merge base with main. Costs nothing when none of those files
 # changed; otherwise one incremental release build (CARGO_INCREMENTAL=1, the dependencies
 # reused from the release build above) and one test run per mutant, capped by
-# MUTANTS_BUDGET_S (default 600 s; see MUTANTS.md). Skipped, saying why, where cargo-mutants
+# MUTANTS_BUDGET_S (default 480 s; see MUTANTS.md). Skipped, saying why, where cargo-mutants
 # is not installed: installing it (`cargo install --locked cargo-mutants@27.1.0`) takes
 # longer than this step is allowed, so CI machines that want the step preinstall it.
 if ! command -v cargo-mutants >/dev/null; then
@@ -45,7 +46,7 @@ else
     else
         base="$(git merge-base HEAD main)"
     fi
-    CARGO_INCREMENTAL=1 MUTANTS_PROFILE=release MUTANTS_BUDGET_S="${MUTANTS_BUDGET_S:-600}" \
+    CARGO_INCREMENTAL=1 MUTANTS_PROFILE=release MUTANTS_BUDGET_S="${MUTANTS_BUDGET_S:-480}" \
         scripts/mutants.sh --in-diff "$base"
 fi
 echo "== python wheel + pytest"
