@@ -135,24 +135,30 @@ def shipmmg_params(scale="model"):
 
 
 def rudder_series(t, orders_rad, hold_s, rate_rad_s):
-    """Rate-limited rudder angle at the times t for orders held `hold_s` each (from 0)."""
+    """Rate-limited rudder angle at the times t for orders held `hold_s` each from t = 0 (the
+    rudder moves toward each order at `rate_rad_s` and stops there), vectorised per hold."""
+    t = np.asarray(t, float)
     out = np.empty_like(t)
     d = 0.0
-    prev = t[0]
-    for i, ti in enumerate(t):
-        k = min(int(ti // hold_s), len(orders_rad) - 1)
-        step = rate_rad_s * (ti - prev)
-        d += np.clip(orders_rad[k] - d, -step, step)
-        out[i] = d
-        prev = ti
+    for k, o in enumerate(orders_rad):
+        t0 = k * hold_s
+        last = k == len(orders_rad) - 1
+        m = (t >= t0) & ((t < t0 + hold_s) | last)
+        out[m] = d + np.sign(o - d) * np.minimum(rate_rad_s * (t[m] - t0), abs(o - d))
+        d = d + np.sign(o - d) * min(rate_rad_s * hold_s, abs(o - d))
     return out
+
+
+def time_grid(t_max, t_ramp, n=400):
+    """Sample times for shipmmg's input splines: dense over the first rudder ramp, then even."""
+    return np.unique(np.concatenate([np.linspace(0.0, t_ramp, 40), np.linspace(t_ramp, t_max, n)]))
 
 
 def shipmmg_turn(basic, man, rho, u0, nps, rudder_rad, rate, rtol, atol_scale=1e-3):
     """A shipmmg turning circle to 360° (terminal event); returns (advance, transfer,
     tactical diameter) [m] and the number of RHS evaluations."""
     t_max = 100.0 * basic.L_pp / u0
-    t = np.linspace(0.0, t_max, 4001)
+    t = time_grid(t_max, abs(rudder_rad) / rate)
     delta = rudder_series(t, [rudder_rad], t_max + 1.0, rate)
     sign = 1.0 if rudder_rad > 0 else -1.0
 
@@ -272,34 +278,26 @@ class MmgPassage:
         self.u0 = 10.0 * 1852.0 / 3600.0
         self.rate = math.radians(2.34)
         self.rtol = rtol
-        self.t = np.linspace(0.0, 540.0, 1081)
+        self.t = np.linspace(0.0, 540.0, 541)
         self.ts = np.arange(0.0, 540.0 + 1e-9, 1.0)
-        # Centreline: straight 600 m north, then an arc of radius 2 km turning 38° to starboard,
-        # then straight on.
-        s = np.linspace(0.0, 6000.0, 3001)
-        R, a = 2000.0, math.radians(38.0)
-        pts = []
-        for si in s:
-            if si <= 600.0:
-                pts.append((si, 0.0))
-            elif si <= 600.0 + R * a:
-                th = (si - 600.0) / R
-                pts.append((600.0 + R * math.sin(th), R * (1 - math.cos(th))))
-            else:
-                x0, y0 = 600.0 + R * math.sin(a), R * (1 - math.cos(a))
-                dd = si - 600.0 - R * a
-                pts.append((x0 + dd * math.cos(a), y0 + dd * math.sin(a)))
-        self.line = np.array(pts)
+        # Centreline: straight 600 m north, then an arc of radius R = 2 km turning 38° to
+        # starboard (centre 2 km east of its start), then straight on.
+        self.R, self.a = 2000.0, math.radians(38.0)
         self.evals = 0
 
     def xte(self, x, y):
-        a = self.line[:-1]
-        b = self.line[1:]
-        ab = b - a
-        P = np.stack([x, y], axis=1)[:, None, :]
-        t = np.clip(((P - a) * ab).sum(-1) / (ab * ab).sum(-1), 0.0, 1.0)
-        q = a + t[..., None] * ab
-        return np.sqrt(((P - q) ** 2).sum(-1)).min(axis=1)
+        """Distance [m] of the points (x north, y east) from the centreline (closed form)."""
+        R, a = self.R, self.a
+        d1 = np.hypot(np.maximum(x - 600.0, 0.0) + np.minimum(x, 0.0), y)  # first leg
+        cx, cy = 600.0, R
+        ang = np.arctan2(x - cx, cy - y)  # 0 at the arc's start, growing along it
+        on_arc = (ang >= 0.0) & (ang <= a)
+        d2 = np.where(on_arc, np.abs(np.hypot(x - cx, y - cy) - R), np.inf)
+        ex, ey = cx + R * math.sin(a), cy - R * math.cos(a)
+        ux, uy = math.cos(a), math.sin(a)
+        s = np.maximum((x - ex) * ux + (y - ey) * uy, 0.0)
+        d3 = np.hypot(x - ex - s * ux, y - ey - s * uy)
+        return np.minimum(np.minimum(d1, d2), d3)
 
     def cost(self, x_deg):
         self.evals += 1
@@ -353,7 +351,7 @@ def drive(cost, n, budget, seed=1):
 
 
 def part_b(rtol, quick):
-    budget = 60 if quick else 200
+    budget = 40 if quick else 100
     p = shiproute.Passage(str(ROOT / "scenarios" / "bosporus.toml"), "N-ideal-35")
     ours = drive(p.cost, p.orders, budget)
     mp = MmgPassage(rtol)
