@@ -99,9 +99,9 @@ pub fn simulation_error(message: impl Into<String>) -> PyErr {
     Python::attach(|py| raise(simulation_error_type(py), message.into()))
 }
 
-/// Every scenario error is about the input (file, field, value), as in the CLI (exit code 2).
+/// A scenario error (the boundary's one type), classified as the CLI's exit code is.
 pub fn scenario_err(e: passage::ScenarioError) -> PyErr {
-    input_error(e.to_string())
+    front_err(e)
 }
 
 /// Every `wop` error is about the input.

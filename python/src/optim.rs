@@ -29,12 +29,13 @@ use crate::errors::{front_err, input_error, scenario_err, simulation_error};
 const DICT_FILE: &str = "<dict>";
 
 /// What to load: a TOML file, or a dict converted to a TOML value.
-enum Source {
+pub(crate) enum Source {
     File(PathBuf),
     Dict(toml::Value, PathBuf),
 }
 
-fn source(scenario: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Source> {
+/// The `scenario` argument (a path, or a dict with `base_dir`) of `optimize` and `Passage`.
+pub(crate) fn source(scenario: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Source> {
     if scenario.cast::<PyMapping>().is_ok() {
         let Some(value) = toml_value(scenario, DICT_FILE, "")? else {
             unreachable!("a mapping converts to a table")
@@ -57,6 +58,18 @@ fn source(scenario: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<So
     Ok(Source::File(path))
 }
 
+impl Source {
+    /// Loads it through the boundary's located loader (`passage::load`, the CLI's), so that a
+    /// bad file raises the text `shiproute optimize FILE` prints.
+    pub(crate) fn load(self) -> PyResult<passage::load::Loaded> {
+        match self {
+            Source::File(path) => passage::load::load(&path),
+            Source::Dict(value, base) => passage::load::from_value(value, DICT_FILE, &base),
+        }
+        .map_err(front_err)
+    }
+}
+
 /// One (case x method) run with its trajectory's geographic positions.
 type Row = (CaseRun, Vec<LatLon>);
 
@@ -67,11 +80,7 @@ fn run(
     threads: usize,
     mcap: Option<(PathBuf, Option<u64>)>,
 ) -> PyResult<(Scenario, Vec<Row>)> {
-    let loaded = match source {
-        Source::File(path) => passage::load::load(&path),
-        Source::Dict(value, base) => passage::load::from_value(value, DICT_FILE, &base),
-    }
-    .map_err(front_err)?;
+    let loaded = source.load()?;
     let sc = loaded.scenario;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)

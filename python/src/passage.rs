@@ -10,42 +10,12 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray2};
-use passage::file::ScenarioFile;
-use passage::{Scenario, ScenarioError};
-use pyo3::exceptions::PyTypeError;
+use passage::Scenario;
 use pyo3::prelude::*;
-use pyo3::types::PyMapping;
 use rayon::prelude::*;
 
-use crate::conv::{f64_vec, to_py, toml_value, trajectory_dict};
+use crate::conv::{f64_vec, to_py, trajectory_dict};
 use crate::errors::{input_error, scenario_err, simulation_error};
-
-fn load(scenario: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Scenario> {
-    if scenario.cast::<PyMapping>().is_ok() {
-        let Some(value) = toml_value(scenario, "<dict>", "")? else {
-            return Err(input_error("<dict>: empty scenario"));
-        };
-        let raw: ScenarioFile = value.try_into().map_err(|e| {
-            scenario_err(ScenarioError::Parse {
-                file: "<dict>".into(),
-                message: e.to_string().trim_end().replace('\n', " | "),
-            })
-        })?;
-        let base = base_dir.unwrap_or_else(|| PathBuf::from("."));
-        return Scenario::from_file(raw, "<dict>", &base).map_err(scenario_err);
-    }
-    let path: PathBuf = scenario.extract().map_err(|_| {
-        PyTypeError::new_err(
-            "scenario: expected a path to a scenario TOML (str or os.PathLike) or a dict",
-        )
-    })?;
-    if base_dir.is_some() {
-        return Err(input_error(
-            "base_dir is for a scenario dict: the paths in a scenario TOML are relative to its folder",
-        ));
-    }
-    Scenario::load(&path).map_err(scenario_err)
-}
 
 /// The passage objective of one case of a scenario.
 ///
@@ -85,7 +55,7 @@ impl Passage {
         case: &str,
         base_dir: Option<PathBuf>,
     ) -> PyResult<Self> {
-        let sc = load(scenario, base_dir)?;
+        let sc = crate::optim::source(scenario, base_dir)?.load()?.scenario;
         let Some(idx) = sc.cases.iter().position(|c| c.name == case) else {
             let names: Vec<&str> = sc.cases.iter().map(|c| c.name.as_str()).collect();
             return Err(input_error(format!(

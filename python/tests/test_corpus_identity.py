@@ -2,7 +2,8 @@
 (after `error: `) and the Python InputError message are the same string, line:column and
 "did you mean" included, and the CLI exits with 2.
 
-Scenario files run as `shiproute optimize FILE` and `shiproute.optimize(FILE)`, ship files as
+Scenario files run as `shiproute optimize FILE`, `shiproute.optimize(FILE)` and
+`shiproute.Passage(FILE, case)` (the same located loader, `passage::load`), ship files as
 `shiproute maneuver turning --ship FILE` and `shiproute.Ship(FILE)`.
 """
 
@@ -31,6 +32,11 @@ def test_scenario_message_is_the_cli_message(cli, tmp_path, path):
     assert code == 2, message
     with pytest.raises(shiproute.InputError) as info:
         shiproute.optimize(str(path))
+    assert str(info.value) == message
+    # The objective of one case loads the file through the same door: the scenario is
+    # rejected before the case is looked up.
+    with pytest.raises(shiproute.InputError) as info:
+        shiproute.Passage(str(path), "N-ideal-35")
     assert str(info.value) == message
 
 

@@ -34,12 +34,6 @@ impl From<front::Error> for Failure {
     }
 }
 
-impl From<passage::ScenarioError> for Failure {
-    fn from(e: passage::ScenarioError) -> Self {
-        Failure::Input(e.into())
-    }
-}
-
 impl From<shipdyn::Error> for Failure {
     fn from(e: shipdyn::Error) -> Self {
         front::Error::from(e).into()

@@ -13,10 +13,12 @@
 //! - [`ship`]: the ship rule, "a built-in name, else a path to a ship TOML", in one place;
 //! - [`time`]: RFC 3339 start times (within what the recordings can carry);
 //! - [`report`]: manoeuvre requests and reports in user units (the IMO check on request);
-//! - [`columns`]: the trajectory column schema of the CSV and the Python dict.
+//! - [`columns`]: the trajectory column schema of the CSV and the Python dict;
+//! - [`scenario`]: the scenario kit of the applications (file header, ship section, the serde
+//!   enums of lane, method and start, one validation error type, located loading).
 //!
-//! The applications (`passage`, `wop`) validate their scenario files with [`FieldError`]s and
-//! [`Source`]s from here; `shipdyn` opens no file and formats no report.
+//! The applications (`passage`, `wop`) load their scenario files with the [`scenario`] kit;
+//! `shipdyn` opens no file and formats no report.
 
 pub mod batch;
 pub mod columns;
@@ -24,6 +26,7 @@ pub mod conditions;
 pub mod error;
 pub mod output;
 pub mod report;
+pub mod scenario;
 pub mod ship;
 pub mod source;
 pub mod time;

@@ -3,39 +3,35 @@
 
 use std::collections::BTreeMap;
 
+use front::scenario::{Lane, Method};
 use serde::Deserialize;
 
-/// A whole scenario file.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ScenarioFile {
-    /// Scenario name.
-    pub name: String,
-    /// One-line description.
-    #[serde(default)]
-    pub description: String,
-    /// Start time of the simulated passages (RFC 3339, UTC), used for output time stamps.
-    #[serde(default)]
-    pub start_time_utc: Option<String>,
-    /// The ship and its approach.
-    pub ship: ShipSection,
-    /// Waterway geometry files.
-    pub waterway: WaterwaySection,
-    /// Passages by key (e.g. `N`, `S`).
-    pub passage: BTreeMap<String, PassageSection>,
-    /// Rudder-order parametrisation and time step.
-    pub control: ControlSection,
-    /// Cost function settings.
-    #[serde(default)]
-    pub objective: ObjectiveSection,
-    /// Optimiser settings.
-    #[serde(default)]
-    pub optimizer: OptimizerSection,
-    /// Environmental conditions by key (e.g. `ideal`, `moderate`).
-    pub condition: BTreeMap<String, ConditionSection>,
-    /// The scenario matrix: one row per case.
-    #[serde(default)]
-    pub case: Vec<CaseSection>,
+front::scenario_file! {
+    /// A whole scenario file (after the kit's header, `name` and `description`).
+    pub struct ScenarioFile {
+        /// Start time of the simulated passages (RFC 3339, UTC), used for output time stamps.
+        #[serde(default)]
+        pub start_time_utc: Option<String>,
+        /// The ship and its approach.
+        pub ship: ShipSection,
+        /// Waterway geometry files.
+        pub waterway: WaterwaySection,
+        /// Passages by key (e.g. `N`, `S`).
+        pub passage: BTreeMap<String, PassageSection>,
+        /// Rudder-order parametrisation and time step.
+        pub control: ControlSection,
+        /// Cost function settings.
+        #[serde(default)]
+        pub objective: ObjectiveSection,
+        /// Optimiser settings.
+        #[serde(default)]
+        pub optimizer: OptimizerSection,
+        /// Environmental conditions by key (e.g. `ideal`, `moderate`).
+        pub condition: BTreeMap<String, ConditionSection>,
+        /// The scenario matrix: one row per case.
+        #[serde(default)]
+        pub case: Vec<CaseSection>,
+    }
 }
 
 /// `[ship]`.
@@ -72,7 +68,7 @@ pub struct WaterwaySection {
 #[serde(deny_unknown_fields)]
 pub struct PassageSection {
     /// `northbound` or `southbound`: the lane whose centre line the ship keeps.
-    pub lane: String,
+    pub lane: Lane,
     /// Start position latitude \[deg\]; the ship starts on the lane centre line nearest to it.
     pub start_lat_deg: f64,
     /// Start position longitude \[deg\].
@@ -124,11 +120,11 @@ fn default_outside_weight() -> f64 {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OptimizerSection {
-    /// Methods to run on every case: `portfolio` (the default: multi-start Hooke–Jeeves,
+    /// Methods to run on every case (the kit's serde enum): `portfolio` (the default: multi-start Hooke–Jeeves,
     /// CMA-ES, iterated local search and a certified lattice polish under one budget),
     /// `hooke-jeeves`, `powell`.
     #[serde(default = "default_methods")]
-    pub methods: Vec<String>,
+    pub methods: Vec<Method>,
     /// Objective evaluations: per case for `portfolio`, per start for `hooke-jeeves` and
     /// `powell`.
     #[serde(default = "default_max_evals")]
@@ -160,33 +156,8 @@ pub struct OptimizerSection {
     pub ils_chains: usize,
 }
 
-/// One entry of `optimizer.starts`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(untagged)]
-pub enum StartSection {
-    /// `zero`, `pilot` or `random:N`.
-    Name(String),
-    /// An explicit schedule.
-    Schedule(ScheduleStart),
-}
-
-/// `{ schedule = [...] }` in `optimizer.starts`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ScheduleStart {
-    /// Rudder orders \[deg\], one per hold.
-    pub schedule: Vec<f64>,
-}
-
-impl StartSection {
-    /// How the start is written in reports.
-    pub fn label(&self) -> String {
-        match self {
-            StartSection::Name(s) => s.clone(),
-            StartSection::Schedule(_) => "schedule".into(),
-        }
-    }
-}
+/// One entry of `optimizer.starts` (the kit's start points).
+pub use front::scenario::Start as StartSection;
 
 impl Default for OptimizerSection {
     fn default() -> Self {
@@ -204,8 +175,8 @@ impl Default for OptimizerSection {
     }
 }
 
-fn default_methods() -> Vec<String> {
-    vec!["portfolio".into()]
+fn default_methods() -> Vec<Method> {
+    vec![Method::Portfolio]
 }
 fn default_max_evals() -> usize {
     2000
@@ -220,10 +191,7 @@ fn default_powell_step() -> f64 {
     5.0
 }
 fn default_starts() -> Vec<StartSection> {
-    vec![
-        StartSection::Name("zero".into()),
-        StartSection::Name("pilot".into()),
-    ]
+    vec![StartSection::Zero, StartSection::Pilot]
 }
 fn default_cma_runs() -> usize {
     2

@@ -14,7 +14,7 @@ pub mod plot;
 /// The solver crate, re-exported for front ends and benches.
 pub use optim;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use serde::Serialize;
@@ -22,87 +22,28 @@ use shipdyn::environment::{Conditions, Uniform};
 use shipdyn::{Ship, ShipState};
 use waterway::{Direction, HullOutline, LatLon, Waterway};
 
-use file::ScenarioFile;
+use file::{ScenarioFile, StartSection};
+use front::scenario::Lane;
 pub use objective::{Passage, PassageRecord};
 use optim::{multi_start, Bounds, HookeJeeves, Powell};
 
-/// Everything that can go wrong with a scenario; every message names the file and the field.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum ScenarioError {
-    /// The file could not be read.
-    #[error("cannot read {file}: {message}")]
-    Io {
-        /// File.
-        file: String,
-        /// OS message.
-        message: String,
-    },
-    /// The file is not valid TOML/JSON for the schema (unknown field, wrong type...).
-    #[error("{file}: {message}")]
-    Parse {
-        /// File.
-        file: String,
-        /// Parser message with line and column.
-        message: String,
-    },
-    /// A value is out of range or inconsistent.
-    #[error("{file}: invalid {field} = {value}: {reason}")]
-    Invalid {
-        /// File.
-        file: String,
-        /// Dotted field name.
-        field: String,
-        /// Offending value.
-        value: String,
-        /// What was expected.
-        reason: String,
-        /// Names the value may have meant (for "did you mean").
-        candidates: Vec<String>,
-    },
-    /// An error already located in a file the scenario names (the ship file).
-    #[error("{0}")]
-    Located(front::Error),
-    /// The ship could not be built.
-    #[error("{file}: ship: {source}")]
-    Ship {
-        /// Scenario file.
-        file: String,
-        /// Cause.
-        source: shipdyn::Error,
-    },
-    /// The waterway could not be loaded.
-    #[error("{file}: waterway: {source}")]
-    Waterway {
-        /// Scenario file.
-        file: String,
-        /// Cause.
-        source: waterway::Error,
-    },
-    /// An optimiser setting was rejected.
-    #[error("{file}: optimizer: {source}")]
-    Optim {
-        /// Scenario file.
-        file: String,
-        /// Cause.
-        source: optim::Error,
-    },
+use front::scenario::Problem;
+/// Errors of loading and running a scenario: the boundary's one error type (input or run
+/// failure), every loading error located in its file by the scenario kit
+/// ([`front::scenario::Problem::place`]).
+pub use front::Error as ScenarioError;
+use front::FieldError;
+
+/// Keys as a list for messages (`N, S`).
+fn join(keys: &[&String]) -> String {
+    keys.iter()
+        .map(|k| k.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
-impl ScenarioError {
-    fn invalid(file: &str, field: &str, value: impl std::fmt::Display, reason: &str) -> Self {
-        ScenarioError::Invalid {
-            file: file.into(),
-            field: field.into(),
-            value: value.to_string(),
-            reason: reason.into(),
-            candidates: Vec::new(),
-        }
-    }
-}
-
-/// Highest approach speed accepted \[kn\].
-pub const MAX_SPEED_KN: f64 = 40.0;
+/// Highest approach speed accepted \[kn\] (the kit's).
+pub use front::scenario::MAX_SPEED_KN;
 /// Smallest integration step accepted \[s\].
 pub const MIN_DT_S: f64 = 1e-3;
 /// Longest passage accepted \[s\] (one day).
@@ -118,31 +59,8 @@ pub const MAX_STEPS: f64 = 1e6;
 /// (64 × 18 checkpoints of about 100 bytes: ~120 kB per run).
 pub const PREFIX_CACHE_SLOTS: usize = 64;
 
-/// Optimisation method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum MethodKind {
-    /// Hooke–Jeeves on the rudder lattice.
-    #[serde(rename = "hooke-jeeves")]
-    HookeJeeves,
-    /// Powell, continuous orders within the bounds.
-    #[serde(rename = "powell")]
-    Powell,
-    /// [`optim::Portfolio`]: multi-start Hooke–Jeeves, IPOP-CMA-ES, iterated local search and
-    /// a certified lattice polish under one budget (the default).
-    #[serde(rename = "portfolio")]
-    Portfolio,
-}
-
-impl MethodKind {
-    /// Name as written in scenario files and reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            MethodKind::HookeJeeves => "hooke-jeeves",
-            MethodKind::Powell => "powell",
-            MethodKind::Portfolio => "portfolio",
-        }
-    }
-}
+/// Optimisation method: the kit's serde enum (`portfolio`, `hooke-jeeves`, `powell`).
+pub use front::scenario::Method as MethodKind;
 
 /// A validated passage.
 #[derive(Debug, Clone)]
@@ -194,86 +112,29 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// Loads a scenario TOML file; relative paths inside are relative to its folder.
+    /// Loads a scenario TOML file (relative paths inside are relative to its folder), every
+    /// error located (`FILE:LINE:COL: ...`): [`load::load`] without the start time.
     pub fn load(path: &Path) -> Result<Scenario, ScenarioError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Io {
-            file: file.clone(),
-            message: e.to_string(),
-        })?;
-        let base = path
-            .parent()
-            .map(Path::to_path_buf)
-            .unwrap_or_else(|| PathBuf::from("."));
-        Scenario::from_toml_str(&text, &file, &base)
+        load::load(path).map(|l| l.scenario)
     }
 
     /// Parses TOML text; `file` names it in errors, `base` resolves relative paths.
     pub fn from_toml_str(text: &str, file: &str, base: &Path) -> Result<Scenario, ScenarioError> {
-        let raw: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::Parse {
-            file: file.into(),
-            message: e.to_string().trim_end().replace('\n', " | "),
-        })?;
-        Scenario::from_file(raw, file, base)
+        load::from_source(&front::Source::new(file, text), base).map(|l| l.scenario)
     }
 
-    /// Parses JSON text with the same schema (the Python front end passes dicts this way).
-    pub fn from_json_str(text: &str, file: &str, base: &Path) -> Result<Scenario, ScenarioError> {
-        let raw: ScenarioFile = serde_json::from_str(text).map_err(|e| ScenarioError::Parse {
-            file: file.into(),
-            message: e.to_string(),
-        })?;
-        Scenario::from_file(raw, file, base)
-    }
-
-    /// Validates a raw file.
-    pub fn from_file(
-        raw: ScenarioFile,
-        file: &str,
-        base: &Path,
-    ) -> Result<Scenario, ScenarioError> {
+    /// Validates a raw file; [`Problem::place`] locates what it returns in the file's text
+    /// (as [`load::from_source`] does).
+    pub fn from_file(raw: ScenarioFile, file: &str, base: &Path) -> Result<Scenario, Problem> {
         let bad = |field: &str, value: &dyn std::fmt::Display, reason: &str| {
-            ScenarioError::invalid(file, field, value, reason)
+            Problem::Field(FieldError::new(field, value, reason))
         };
-        let resolve = |p: &str| {
-            let pb = PathBuf::from(p);
-            if pb.is_absolute() {
-                pb
-            } else {
-                base.join(pb)
-            }
-        };
-        let field = |e: front::FieldError| ScenarioError::Invalid {
-            file: file.into(),
-            field: e.field,
-            value: e.value,
-            reason: e.reason,
-            candidates: e.candidates,
-        };
-        front::safe_name("name", &raw.name).map_err(field)?;
-        if let Some(t) = &raw.start_time_utc {
-            front::time::parse_rfc3339(t)
-                .map_err(|reason| bad("start_time_utc", &front::source::quoted(t), &reason))?;
-        }
+        let resolve = |p: &str| front::ship::joined(base, p);
+        front::scenario::header(&raw.name)?;
+        front::scenario::start_time("start_time_utc", raw.start_time_utc.as_deref())?;
         // Ship: the one rule of the boundary (a built-in name, else a path relative to the
         // scenario).
-        let mut ship = front::ship::load_field(
-            &raw.ship.name,
-            &raw.ship.scale,
-            base,
-            "ship.name",
-            "ship.scale",
-        )
-        .map_err(|e| match e {
-            Ok(f) => ScenarioError::Invalid {
-                file: file.into(),
-                field: f.field,
-                value: f.value,
-                reason: f.reason,
-                candidates: f.candidates,
-            },
-            Err(located) => ScenarioError::Located(located),
-        })?;
+        let mut ship = front::scenario::ship(&raw.ship.name, &raw.ship.scale, base, "ship")?;
         if let Some(rate) = raw.ship.rudder_rate_deg_s {
             if !(rate.is_finite() && rate > 0.0) {
                 return Err(bad(
@@ -282,24 +143,13 @@ impl Scenario {
                     "expected a rate > 0",
                 ));
             }
-            front::in_range("ship.rudder_rate_deg_s", rate, 0.0, 20.0, "deg/s").map_err(field)?;
+            front::in_range("ship.rudder_rate_deg_s", rate, 0.0, 20.0, "deg/s")?;
             ship.particulars.rudder_rate = rate.to_radians();
         }
-        let speed_kn = raw.ship.speed_kn;
-        if !(speed_kn.is_finite() && speed_kn > 0.0) {
-            return Err(bad(
-                "ship.speed_kn",
-                &front::source::short_number(speed_kn),
-                "expected a speed > 0 (the model needs way on)",
-            ));
-        }
-        front::in_range("ship.speed_kn", speed_kn, 0.0, MAX_SPEED_KN, "kn").map_err(field)?;
+        let speed_kn = front::scenario::speed_kn("ship.speed_kn", raw.ship.speed_kn)?;
         let n = ship
             .self_propulsion_rps(shipdyn::units::kn_to_mps(speed_kn))
-            .map_err(|source| ScenarioError::Ship {
-                file: file.into(),
-                source,
-            })?;
+            .map_err(|e| Problem::table("ship", e))?;
 
         let tss = resolve(&raw.waterway.tss_geojson);
         let land = resolve(&raw.waterway.land_geojson);
@@ -311,11 +161,8 @@ impl Scenario {
                 return Err(bad(field, &front::source::quoted(name), &why));
             }
         }
-        let waterway =
-            Waterway::from_files(&tss, &land, None).map_err(|source| ScenarioError::Waterway {
-                file: file.into(),
-                source,
-            })?;
+        let waterway = Waterway::from_files(&tss, &land, None)
+            .map_err(|e| Problem::table("waterway", ScenarioError::input(e.to_string())))?;
 
         let c = &raw.control;
         if !(c.hold_s.is_finite() && c.hold_s > 0.0) {
@@ -331,9 +178,9 @@ impl Scenario {
         if !(c.dt_s.is_finite() && c.dt_s > 0.0) {
             return Err(bad("control.dt_s", &c.dt_s, "expected a time step > 0"));
         }
-        front::in_range("control.hold_s", c.hold_s, 0.0, 3600.0, "s").map_err(field)?;
-        front::in_range("control.lattice_deg", c.lattice_deg, 0.0, 90.0, "deg").map_err(field)?;
-        front::in_range("control.dt_s", c.dt_s, MIN_DT_S, 60.0, "s").map_err(field)?;
+        front::in_range("control.hold_s", c.hold_s, 0.0, 3600.0, "s")?;
+        front::in_range("control.lattice_deg", c.lattice_deg, 0.0, 90.0, "deg")?;
+        front::in_range("control.dt_s", c.dt_s, MIN_DT_S, 60.0, "s")?;
         let ratio = c.hold_s / c.dt_s;
         if (ratio - ratio.round()).abs() > 1e-9 {
             return Err(bad(
@@ -350,7 +197,7 @@ impl Scenario {
                 "expected a weight >= 0",
             ));
         }
-        front::in_range("objective.outside_lane_weight", w, 0.0, 1e6, "").map_err(field)?;
+        front::in_range("objective.outside_lane_weight", w, 0.0, 1e6, "")?;
         let w = raw.objective.rudder_change_weight;
         if !(w.is_finite() && w >= 0.0) {
             return Err(bad(
@@ -359,20 +206,13 @@ impl Scenario {
                 "expected a weight >= 0 [m s per degree of order change]",
             ));
         }
-        front::in_range("objective.rudder_change_weight", w, 0.0, 1e6, "m s/deg").map_err(field)?;
+        front::in_range("objective.rudder_change_weight", w, 0.0, 1e6, "m s/deg")?;
 
         let mut passages = Vec::new();
         for (key, p) in &raw.passage {
-            let direction = match p.lane.as_str() {
-                "northbound" => Direction::Northbound,
-                "southbound" => Direction::Southbound,
-                other => {
-                    return Err(bad(
-                        &format!("passage.{key}.lane"),
-                        &other,
-                        "expected \"northbound\" or \"southbound\"",
-                    ))
-                }
+            let direction = match p.lane {
+                Lane::Northbound => Direction::Northbound,
+                Lane::Southbound => Direction::Southbound,
             };
             let start = LatLon {
                 lat: p.start_lat_deg,
@@ -413,8 +253,7 @@ impl Scenario {
                 c.hold_s,
                 MAX_DURATION_S,
                 "s (at least one control.hold_s)",
-            )
-            .map_err(field)?;
+            )?;
             if p.duration_s / c.dt_s > MAX_STEPS {
                 return Err(bad(
                     &format!("passage.{key}.duration_s"),
@@ -435,9 +274,7 @@ impl Scenario {
 
         let mut conditions_si = std::collections::BTreeMap::new();
         for (key, cnd) in &raw.condition {
-            let c = cnd
-                .check(&format!("condition.{key}."))
-                .map_err(|f| bad(&f.field, &f.value, &f.reason))?;
+            let c = cnd.check(&format!("condition.{key}."))?;
             conditions_si.insert(key.clone(), c);
         }
         if raw.case.is_empty() {
@@ -451,20 +288,23 @@ impl Scenario {
         for (i, row) in raw.case.iter().enumerate() {
             let f = |k: &str| format!("case[{i}].{k}");
             if !raw.passage.contains_key(&row.passage) {
-                let keys: Vec<_> = raw.passage.keys().cloned().collect();
-                return Err(bad(
-                    &f("passage"),
-                    &row.passage,
-                    &format!("no such passage (have: {})", keys.join(", ")),
-                ));
+                let keys: Vec<_> = raw.passage.keys().collect();
+                return Err(FieldError::new(
+                    f("passage"),
+                    front::source::quoted(&row.passage),
+                    format!("no such passage (have: {})", join(&keys)),
+                )
+                .with_candidates(&keys)
+                .into());
             }
             let conditions = *conditions_si.get(&row.condition).ok_or_else(|| {
-                let keys: Vec<_> = raw.condition.keys().cloned().collect();
-                bad(
-                    &f("condition"),
-                    &row.condition,
-                    &format!("no such condition (have: {})", keys.join(", ")),
+                let keys: Vec<_> = raw.condition.keys().collect();
+                FieldError::new(
+                    f("condition"),
+                    front::source::quoted(&row.condition),
+                    format!("no such condition (have: {})", join(&keys)),
                 )
+                .with_candidates(&keys)
             })?;
             let max = ship.particulars.rudder_max.to_degrees();
             if !(row.rudder_max_deg.is_finite()
@@ -480,7 +320,7 @@ impl Scenario {
             let name = row.name.clone().unwrap_or_else(|| {
                 format!("{}-{}-{}", row.passage, row.condition, row.rudder_max_deg)
             });
-            front::safe_name(&f("name"), &name).map_err(field)?;
+            front::safe_name(&f("name"), &name)?;
             let stem = front::source::file_stem(&name);
             if let Some((j, other)) = cases
                 .iter()
@@ -504,21 +344,7 @@ impl Scenario {
                 rudder_max_deg: row.rudder_max_deg,
             });
         }
-        let mut methods = Vec::new();
-        for (i, m) in raw.optimizer.methods.iter().enumerate() {
-            methods.push(match m.as_str() {
-                "hooke-jeeves" => MethodKind::HookeJeeves,
-                "powell" => MethodKind::Powell,
-                "portfolio" => MethodKind::Portfolio,
-                other => {
-                    return Err(bad(
-                        &format!("optimizer.methods[{i}]"),
-                        &other,
-                        "expected \"portfolio\", \"hooke-jeeves\" or \"powell\"",
-                    ))
-                }
-            });
-        }
+        let methods = raw.optimizer.methods.clone();
         if methods.is_empty() {
             return Err(bad("optimizer.methods", &"[]", "name at least one method"));
         }
@@ -532,34 +358,14 @@ impl Scenario {
             }
         }
         for (i, st) in raw.optimizer.starts.iter().enumerate() {
-            match st {
-                file::StartSection::Name(s) if s == "zero" || s == "pilot" => {}
-                file::StartSection::Name(s) if s.starts_with("random:") => {
-                    let k = s["random:".len()..].parse::<usize>();
-                    if !matches!(k, Ok(1..=100_000)) {
+            if let StartSection::Schedule(sch) = st {
+                for (j, v) in sch.iter().enumerate() {
+                    if !v.is_finite() {
                         return Err(bad(
-                            &format!("optimizer.starts[{i}]"),
-                            s,
-                            "expected \"random:N\" with N a whole number in 1..=100000",
+                            &format!("optimizer.starts[{i}].schedule[{j}]"),
+                            v,
+                            "expected a finite rudder order [deg]",
                         ));
-                    }
-                }
-                file::StartSection::Name(s) => {
-                    return Err(bad(
-                        &format!("optimizer.starts[{i}]"),
-                        s,
-                        "expected \"zero\", \"pilot\", \"random:N\" or { schedule = [...] }",
-                    ))
-                }
-                file::StartSection::Schedule(sch) => {
-                    for (j, v) in sch.schedule.iter().enumerate() {
-                        if !v.is_finite() {
-                            return Err(bad(
-                                &format!("optimizer.starts[{i}].schedule[{j}]"),
-                                v,
-                                "expected a finite rudder order [deg]",
-                            ));
-                        }
                     }
                 }
             }
@@ -609,7 +415,7 @@ impl Scenario {
         // Explicit schedules must fit every case: one order per hold, within its rudder bound.
         let hold = raw.control.hold_s;
         for (i, st) in raw.optimizer.starts.iter().enumerate() {
-            let file::StartSection::Schedule(sch) = st else {
+            let StartSection::Schedule(schedule) = st else {
                 continue;
             };
             for case in &cases {
@@ -618,18 +424,17 @@ impl Scenario {
                 };
                 let steps = (p.duration / raw.control.dt_s).round();
                 let orders = (steps * raw.control.dt_s / hold).ceil() as usize;
-                if sch.schedule.len() != orders {
+                if schedule.len() != orders {
                     return Err(bad(
                         &format!("optimizer.starts[{i}].schedule"),
-                        &format!("{} orders", sch.schedule.len()),
+                        &front::source::quoted(&format!("{} orders", schedule.len())),
                         &format!(
                             "case {} needs {orders} orders (one per {hold} s hold)",
                             case.name
                         ),
                     ));
                 }
-                if let Some((j, v)) = sch
-                    .schedule
+                if let Some((j, v)) = schedule
                     .iter()
                     .enumerate()
                     .find(|(_, v)| v.abs() > case.rudder_max_deg)
@@ -709,14 +514,14 @@ impl Scenario {
         let o = &self.raw.optimizer;
         match method {
             MethodKind::Portfolio => o.max_evals,
-            _ => o.max_evals
-                * o.starts
-                    .iter()
-                    .filter(
-                        |s| !matches!(s, file::StartSection::Name(n) if n.starts_with("random:")),
-                    )
-                    .count()
-                    .max(1),
+            _ => {
+                o.max_evals
+                    * o.starts
+                        .iter()
+                        .filter(|s| !matches!(s, StartSection::Random(_)))
+                        .count()
+                        .max(1)
+            }
         }
     }
 
@@ -850,16 +655,13 @@ impl Scenario {
         let mut random = 0;
         for st in &self.raw.optimizer.starts {
             match st {
-                file::StartSection::Name(s) if s == "pilot" => {
-                    out.push((s.clone(), passage.pilot_start(lattice, case.rudder_max_deg)))
-                }
-                file::StartSection::Name(s) if s.starts_with("random:") => {
-                    random += s["random:".len()..].parse::<usize>().unwrap_or(0)
-                }
-                file::StartSection::Name(s) => out.push((s.clone(), vec![0.0; n])),
-                file::StartSection::Schedule(sch) => {
-                    out.push(("schedule".into(), sch.schedule.clone()))
-                }
+                StartSection::Pilot => out.push((
+                    st.label(),
+                    passage.pilot_start(lattice, case.rudder_max_deg),
+                )),
+                StartSection::Random(k) => random += k,
+                StartSection::Zero => out.push((st.label(), vec![0.0; n])),
+                StartSection::Schedule(schedule) => out.push((st.label(), schedule.clone())),
             }
         }
         (out, random)
@@ -879,10 +681,8 @@ impl Scenario {
         let n = passage.orders();
         let lattice = self.raw.control.lattice_deg;
         let max = case.rudder_max_deg;
-        let optim_err = |source| ScenarioError::Optim {
-            file: self.file.clone(),
-            source,
-        };
+        let optim_err =
+            |e: optim::Error| ScenarioError::input(format!("{}: optimizer: {e}", self.file));
         let bounds = Bounds::uniform(n, -max, max).map_err(optim_err)?;
         let (mut starts, random) = self.starts(case);
         starts.extend(extra.iter().cloned());
@@ -1007,30 +807,30 @@ impl Scenario {
         let passage = self.passage(case);
         let n = passage.orders();
         if schedule_deg.len() != n {
-            return Err(ScenarioError::invalid(
-                &self.file,
+            return Err(Problem::from(FieldError::new(
                 "schedule",
                 format!("{} orders", schedule_deg.len()),
-                &format!(
+                format!(
                     "case {} needs {n} orders (one per {} s hold)",
                     case.name, passage.hold
                 ),
-            ));
+            ))
+            .in_file(&self.file));
         }
         if let Some((j, v)) = schedule_deg
             .iter()
             .enumerate()
             .find(|(_, v)| !(v.is_finite() && v.abs() <= case.rudder_max_deg))
         {
-            return Err(ScenarioError::invalid(
-                &self.file,
-                &format!("schedule[{j}]"),
+            return Err(Problem::from(FieldError::new(
+                format!("schedule[{j}]"),
                 v,
-                &format!(
+                format!(
                     "expected a finite order within ±{} deg",
                     case.rudder_max_deg
                 ),
-            ));
+            ))
+            .in_file(&self.file));
         }
         let (cost, record) = passage.record(schedule_deg);
         let mut summary = CaseResult::new(

@@ -1,14 +1,16 @@
-//! Loading a scenario at the boundary: read the file (`front::Source`), parse it with located
-//! serde errors, validate it ([`Scenario::from_file`]) and place every validation error at its
-//! field, `FILE:LINE:COL: invalid FIELD = VALUE: REASON; did you mean `x`?`. The CLI and the
-//! Python module both call these, so that a file gets the same message through either.
+//! Loading a scenario through the boundary's scenario kit (`front::scenario`): read the file,
+//! parse it with located serde errors, validate it ([`Scenario::from_file`]) and place every
+//! validation error at its field, `FILE:LINE:COL: invalid FIELD = VALUE: REASON; did you mean
+//! `x`?`. The CLI and the Python module both call these, so that a file gets the same message
+//! through either.
 
 use std::path::Path;
 
-use front::{Error, FieldError, Source};
+use front::scenario::{self, Problem};
+use front::{Error, Source};
 
 use crate::file::ScenarioFile;
-use crate::{Scenario, ScenarioError};
+use crate::Scenario;
 
 /// A loaded scenario and its start time.
 pub struct Loaded {
@@ -18,39 +20,31 @@ pub struct Loaded {
     pub start_ns: Option<u64>,
 }
 
+/// Validates a parsed scenario named `file` (the kit's [`Problem`] for the caller to place).
+pub fn validate(raw: ScenarioFile, file: &str, base: &Path) -> Result<Loaded, Problem> {
+    // `from_file` checks the start time in its place among the fields.
+    let start_ns = scenario::start_time("start_time_utc", raw.start_time_utc.as_deref())
+        .ok()
+        .flatten();
+    let scenario = Scenario::from_file(raw, file, base)?;
+    Ok(Loaded { scenario, start_ns })
+}
+
 /// Reads, parses and validates a scenario file.
 pub fn load(path: &Path) -> Result<Loaded, Error> {
-    let src = Source::read(path)?;
-    from_source(&src, &front::source::base_of(path))
+    let file = path.display().to_string();
+    scenario::load(path, |raw, base| validate(raw, &file, base))
 }
 
 /// Parses and validates scenario text (`src.file` names it, `base` resolves its paths).
 pub fn from_source(src: &Source, base: &Path) -> Result<Loaded, Error> {
-    let raw: ScenarioFile = src.parse()?;
-    validate(src, raw, base)
-}
-
-/// Validates a parsed scenario, errors placed in `src`.
-pub fn validate(src: &Source, raw: ScenarioFile, base: &Path) -> Result<Loaded, Error> {
-    let start_ns = match &raw.start_time_utc {
-        None => None,
-        Some(s) => front::time::parse_rfc3339(s).ok(),
-    };
-    let scenario = Scenario::from_file(raw, &src.file, base).map_err(|e| located(src, e))?;
-    Ok(Loaded { scenario, start_ns })
+    scenario::check(src, |raw| validate(raw, &src.file, base))
 }
 
 /// A TOML value (a Python dict converted) as a scenario named `file`: the same parse and
 /// validation as a file, messages naming the field without line and column.
 pub fn from_value(value: toml::Value, file: &str, base: &Path) -> Result<Loaded, Error> {
-    let text = toml::to_string(&value)
-        .map_err(|e| Error::input(format!("{file}: cannot be written as TOML: {e}")))?;
-    let src = Source {
-        file: file.to_string(),
-        text,
-        positions: false,
-    };
-    from_source(&src, base)
+    from_source(&scenario::dict_source(&value, file)?, base)
 }
 
 /// A run whose cost is not finite failed (the ship left the model's range, or the trajectory
@@ -62,79 +56,6 @@ pub fn check_costs(runs: &[crate::CaseRun]) -> Result<(), Error> {
             r.result.name, r.result.optimizer, r.result.cost
         ))),
         None => Ok(()),
-    }
-}
-
-/// Names between double quotes in a reason (`expected "hooke-jeeves" or "powell"`): the names
-/// the library itself says it accepts.
-fn quoted_names(reason: &str) -> Vec<String> {
-    reason
-        .split('"')
-        .skip(1)
-        .step_by(2)
-        .map(str::to_string)
-        .collect()
-}
-
-/// A scenario error placed in `src`.
-pub fn located(src: &Source, e: ScenarioError) -> Error {
-    match e {
-        ScenarioError::Invalid {
-            field,
-            value,
-            reason,
-            mut candidates,
-            ..
-        } => {
-            if field.ends_with(".passage") {
-                candidates.extend(keys(src, "passage"));
-            } else if field.ends_with(".condition") {
-                candidates.extend(keys(src, "condition"));
-            }
-            if reason.starts_with("expected") {
-                candidates.extend(quoted_names(&reason));
-            }
-            let numeric = value.parse::<f64>().is_ok()
-                || value.starts_with('[')
-                || value.starts_with('"')
-                || value.contains(", ");
-            let value = if numeric {
-                value
-            } else {
-                front::source::quoted(&value)
-            };
-            src.invalid(&FieldError {
-                field,
-                value,
-                reason,
-                candidates,
-            })
-        }
-        ScenarioError::Located(e) => e,
-        ScenarioError::Ship { source, .. } => {
-            let kind_run = source.is_run_failure();
-            let e = src.at_table("ship", source);
-            if kind_run {
-                Error::run(e.message)
-            } else {
-                e
-            }
-        }
-        ScenarioError::Waterway { source, .. } => src.at_table("waterway", source),
-        ScenarioError::Optim { source, .. } => src.at_table("optimizer", source),
-        other => Error::input(other.to_string()),
-    }
-}
-
-/// Keys of the table `name` of the scenario in `src` (for "did you mean").
-fn keys(src: &Source, name: &str) -> Vec<String> {
-    match toml::from_str::<toml::Table>(&src.text) {
-        Ok(t) => t
-            .get(name)
-            .and_then(toml::Value::as_table)
-            .map(|t| t.keys().cloned().collect())
-            .unwrap_or_default(),
-        Err(_) => Vec::new(),
     }
 }
 

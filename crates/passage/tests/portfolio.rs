@@ -104,7 +104,10 @@ fn schedule_starts_and_bad_starts() {
         "{m}"
     );
     let m = msg(r#"["zero", "best"]"#);
-    assert!(m.contains("optimizer.starts[1] = best"), "{m}");
+    assert!(
+        m.contains("optimizer.starts[1] = \"best\": unknown variant `best`"),
+        "{m}"
+    );
     let m = msg("[{ schedule = [0, 5] }]");
     assert!(
         m.contains("optimizer.starts[0].schedule") && m.contains("needs 18 orders"),

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use passage::{Scenario, ScenarioError};
+use passage::Scenario;
 
 fn small() -> Scenario {
     Scenario::load(Path::new(concat!(
@@ -149,7 +149,7 @@ fn bad_scenarios_name_file_field_and_value() {
         ),
         (
             good.replace("lane = \"northbound\"", "lane = \"up\""),
-            "passage.N.lane = up",
+            "passage.N.lane = \"up\": unknown variant `up`, expected `northbound` or `southbound`",
         ),
         (
             good.replace(
@@ -170,7 +170,7 @@ fn bad_scenarios_name_file_field_and_value() {
                 "methods = [\"hooke-jeeves\", \"powell\"]",
                 "methods = [\"simplex\"]",
             ),
-            "optimizer.methods[0] = simplex",
+            "optimizer.methods[0] = \"simplex\": unknown variant `simplex`",
         ),
         (
             good.replace("wind_kn = 20.0", "wind_kn = -20.0"),
@@ -195,17 +195,23 @@ fn bad_scenarios_name_file_field_and_value() {
         assert!(e.contains("bad.toml"), "file not named: {e}");
     }
     let e = Scenario::load(Path::new("/nonexistent/x.toml")).unwrap_err();
-    assert!(matches!(e, ScenarioError::Io { .. }));
+    assert!(
+        e.to_string().starts_with("cannot read /nonexistent/x.toml"),
+        "{e}"
+    );
+    assert_eq!(e.kind, front::Kind::Input);
 }
 
+/// A dict (Python's way in: a TOML value) gives the file's scenario.
 #[test]
-fn json_scenario_equals_toml_scenario() {
+fn dict_scenario_equals_toml_scenario() {
     let base = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data"));
     let text = include_str!("data/bosporus_small.toml");
     let value: toml::Value = toml::from_str(text).unwrap();
-    let json = serde_json::to_string(&value).unwrap();
     let a = Scenario::from_toml_str(text, "a.toml", base).unwrap();
-    let b = Scenario::from_json_str(&json, "a.json", base).unwrap();
+    let b = passage::load::from_value(value, "<dict>", base)
+        .unwrap()
+        .scenario;
     let pa = a.passage(&a.cases[1]);
     let pb = b.passage(&b.cases[1]);
     let x = pa.pilot_start(5.0, 35.0);

@@ -7,8 +7,8 @@ use shipdyn::environment::Calm;
 use shipdyn::manoeuvre::{turning_circle, TurningSettings};
 use shipdyn::Ship;
 use wop::planner::run::{AlterationReport, PlannerReport};
-use wop::planner::sim::{placed_xtd, turning_indices, AlterationRun, TurnSide};
-use wop::planner::{run_file, ScenarioFile};
+use wop::planner::run_file;
+use wop::planner::sim::{placed_xtd, turning_indices, AlterationRun, Side};
 use wop::METRES_PER_NM;
 
 fn scenarios_dir() -> PathBuf {
@@ -19,7 +19,7 @@ fn kemaman() -> PlannerReport {
     run_file(&scenarios_dir().join("kemaman_wop.toml")).expect("kemaman_wop.toml runs")
 }
 
-fn by_side(alts: &[AlterationReport], side: TurnSide) -> Vec<&AlterationReport> {
+fn by_side(alts: &[AlterationReport], side: Side) -> Vec<&AlterationReport> {
     let mut v: Vec<_> = alts.iter().filter(|a| a.side == side).collect();
     v.sort_by(|a, b| a.course_change_deg.total_cmp(&b.course_change_deg));
     v
@@ -30,7 +30,7 @@ fn kvlcc2_advance_and_transfer_agree_with_shipdyn_turning_indices() {
     let ship = Ship::load("kvlcc2", "full").unwrap();
     let u = 15.5 * METRES_PER_NM / 3600.0;
     let xg = ship.particulars.xg;
-    for (side, sign) in [(TurnSide::Starboard, 1.0), (TurnSide::Port, -1.0)] {
+    for (side, sign) in [(Side::Starboard, 1.0), (Side::Port, -1.0)] {
         let ours = turning_indices(&ship, side, 35.0, u, xg, 1.0).unwrap();
         let mut s = TurningSettings::new(sign * 35f64.to_radians(), 1.0);
         s.speed = Some(u);
@@ -70,7 +70,7 @@ fn kvlcc2_advance_and_transfer_agree_with_shipdyn_turning_indices() {
     }
 }
 
-fn straight_run(theta_deg: f64, side: TurnSide, path: &[(f64, f64)]) -> AlterationRun {
+fn straight_run(theta_deg: f64, side: Side, path: &[(f64, f64)]) -> AlterationRun {
     let n = path.len();
     AlterationRun {
         course_change_deg: theta_deg,
@@ -102,7 +102,7 @@ fn placed_xtd_switches_legs_at_the_bisector() {
     for k in 1..=50 {
         path.push((500.0, 10.0 * k as f64));
     }
-    let run = straight_run(90.0, TurnSide::Starboard, &path);
+    let run = straight_run(90.0, Side::Starboard, &path);
     let p = placed_xtd(&run, 500.0).unwrap();
     assert!(p.xtd_m < 1e-9, "{p:?}");
     // Placed 100 m too late (wheel-over 400 m before the waypoint): the path runs 100 m
@@ -122,7 +122,7 @@ fn placed_xtd_switches_legs_at_the_bisector() {
     assert!((p.final_offset_m + 100.0).abs() < 1e-9);
     // Mirror image for a port turn.
     let mirrored: Vec<(f64, f64)> = path.iter().map(|&(x, y)| (x, -y)).collect();
-    let run = straight_run(90.0, TurnSide::Port, &mirrored);
+    let run = straight_run(90.0, Side::Port, &mirrored);
     let p = placed_xtd(&run, 400.0).unwrap();
     assert!(
         (p.overshoot_m - 100.0).abs() < 1e-9 && p.cut_m < 1e-9,
@@ -252,7 +252,7 @@ fn simulated_xtds_have_the_robust_properties() {
             // The summary's compliance is computed at the ship's XTL.
             assert_eq!(a.atmm.xtl_m, sm.xtl_m);
         }
-        for side in [TurnSide::Starboard, TurnSide::Port] {
+        for side in [Side::Starboard, Side::Port] {
             let v = by_side(&s.alterations, side);
             // For a fixed method the XTD grows with the course change (from 30 deg on, where
             // every alteration is a hard-over turn met by counter-rudder).
@@ -309,9 +309,8 @@ fn validate_err(old: &str, new: &str) -> String {
     let text = std::fs::read_to_string(&path).unwrap();
     assert!(text.contains(old), "{old:?} not in the scenario");
     let text = text.replacen(old, new, 1);
-    match ScenarioFile::from_toml(&text, "kemaman_wop.toml")
-        .and_then(|f| f.validate("kemaman_wop.toml", &scenarios_dir()))
-    {
+    let src = front::Source::new("kemaman_wop.toml", text);
+    match wop::planner::scenario::from_source(&src, &scenarios_dir()) {
         Ok(_) => panic!("expected an error for {new:?}"),
         Err(e) => e.to_string(),
     }

@@ -4,48 +4,8 @@
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlannerError {
-    /// The scenario (or a file it names) could not be read.
-    #[error("cannot read {file}: {message}")]
-    Io {
-        /// File name.
-        file: String,
-        /// Operating-system message.
-        message: String,
-    },
-    /// The scenario is not valid TOML or does not match the schema (unknown key, wrong type).
-    #[error("{file}: {message}")]
-    Parse {
-        /// File name.
-        file: String,
-        /// Parser message (with line and column).
-        message: String,
-    },
-    /// A field has a value outside its allowed range.
-    #[error("{file}: invalid {field} = {value}: {reason}")]
-    InvalidField {
-        /// File name.
-        file: String,
-        /// Dotted path of the field, e.g. `ship[0].speed_kn`.
-        field: String,
-        /// The offending value as written.
-        value: String,
-        /// What was expected.
-        reason: String,
-    },
-    /// The ship named in the scenario could not be loaded or built.
-    #[error("{file}: {field} = {value:?}: {source}")]
-    Ship {
-        /// File name.
-        file: String,
-        /// Field that names the ship, e.g. `ship[1].name`.
-        field: String,
-        /// The ship name or path.
-        value: String,
-        /// The underlying `shipdyn` error.
-        #[source]
-        source: Box<shipdyn::Error>,
-    },
-    /// An error already located in its file (`FILE:LINE:COL: ...`) by the boundary.
+    /// The scenario was rejected: an error located in its file (`FILE:LINE:COL: ...`) by the
+    /// scenario kit (`front::scenario`), or a check of the run that names the file.
     #[error("{0}")]
     Located(front::Error),
     /// A simulation failed (diverged, never reached its heading, or left the physical range).
@@ -84,24 +44,19 @@ impl PlannerError {
             PlannerError::Simulation { .. }
             | PlannerError::Wop { .. }
             | PlannerError::Optim { .. } => true,
-            PlannerError::Ship { source, .. } => source.is_run_failure(),
             PlannerError::Located(e) => e.is_run_failure(),
-            _ => false,
         }
     }
 
+    /// A field of the scenario `file` rejected after loading (no line and column).
     pub(crate) fn invalid(
         file: &str,
         field: impl Into<String>,
         value: impl std::fmt::Display,
         reason: impl Into<String>,
     ) -> Self {
-        PlannerError::InvalidField {
-            file: file.to_string(),
-            field: field.into(),
-            value: value.to_string(),
-            reason: reason.into(),
-        }
+        let e = front::scenario::Problem::from(front::FieldError::new(field, value, reason));
+        PlannerError::Located(e.in_file(file))
     }
 
     pub(crate) fn wop(context: impl Into<String>, source: crate::Error) -> Self {

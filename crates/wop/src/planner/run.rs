@@ -9,7 +9,7 @@ use waterway::vec2::Vec2;
 use super::scenario::{OptimalMethod, OptimalSettings, Route, Scenario, ShipEntry};
 use super::sim::{
     placed_xtd, simulate_alteration, turning_indices, AlterationRun, Helmsman, PlacedXtd,
-    ShipGeometry, TurnSide, TurningIndices,
+    ShipGeometry, Side, TurningIndices,
 };
 use super::PlannerError;
 use crate::{
@@ -63,7 +63,7 @@ pub struct AlterationReport {
     /// Course change \[deg\].
     pub course_change_deg: f64,
     /// `"stbd"` or `"port"`.
-    pub side: TurnSide,
+    pub side: Side,
     /// Advance of the CG at 90° (this side, simulated) \[nm\].
     pub advance_nm: f64,
     /// Transfer of the CG at 90° (this side, simulated) \[nm\].
@@ -183,7 +183,7 @@ pub struct RouteAlterationReport {
     /// Course change \[deg\].
     pub course_change_deg: f64,
     /// Side.
-    pub side: TurnSide,
+    pub side: Side,
     /// Length of the incoming leg \[nm\].
     pub leg_in_nm: f64,
     /// Length of the outgoing leg \[nm\].
@@ -397,7 +397,7 @@ fn plan_alteration(
     entry: &ShipEntry,
     turning: &TurningIndices,
     theta_deg: f64,
-    side: TurnSide,
+    side: Side,
     helm: &Helmsman,
     dt_s: f64,
     opt: &OptimalSettings,
@@ -736,9 +736,9 @@ fn route_alterations(
             ));
         }
         let side = if change > 0.0 {
-            TurnSide::Starboard
+            Side::Starboard
         } else {
-            TurnSide::Port
+            Side::Port
         };
         let t = turning
             .iter()
@@ -809,7 +809,7 @@ fn ship_report(sc: &Scenario, entry: &ShipEntry) -> Result<ShipReport, PlannerEr
     };
     let result = (|| -> Result<(), PlannerError> {
         let mut turning = Vec::new();
-        for side in [TurnSide::Starboard, TurnSide::Port] {
+        for side in [Side::Starboard, Side::Port] {
             turning.push(turning_indices(
                 &entry.ship,
                 side,

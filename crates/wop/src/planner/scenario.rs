@@ -4,40 +4,38 @@
 //! with the file, the dotted field path (`ship[1].speed_kn`) and the value. See
 //! `scenarios/kemaman_wop.toml` for a commented example and the crate README for the defaults.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
+use front::scenario::{Method, Problem};
+use front::FieldError;
 use serde::Deserialize;
+use shipdyn::manoeuvre::Side;
 
-use super::sim::{Helmsman, TurnSide};
+use super::sim::Helmsman;
 use super::PlannerError;
 use crate::XtlParams;
 
-/// Raw scenario file.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ScenarioFile {
-    /// Short name.
-    pub name: String,
-    /// One-line description.
-    #[serde(default)]
-    pub description: String,
-    /// Test course and integration settings.
-    #[serde(default)]
-    pub simulation: SimulationFile,
-    /// Helmsman model.
-    #[serde(default)]
-    pub helmsman: HelmsmanFile,
-    /// Cross-track limit terms (beam and LOA come from each ship).
-    #[serde(default)]
-    pub xtl: XtlFile,
-    /// Search of the simulation-optimal WOP.
-    #[serde(default)]
-    pub optimal: OptimalFile,
-    /// A route whose alterations are also planned (optional).
-    pub route: Option<RouteFile>,
-    /// Ships (at least one).
-    #[serde(default)]
-    pub ship: Vec<ShipEntryFile>,
+front::scenario_file! {
+    /// Raw scenario file (after the kit's header, `name` and `description`).
+    pub struct ScenarioFile {
+        /// Test course and integration settings.
+        #[serde(default)]
+        pub simulation: SimulationFile,
+        /// Helmsman model.
+        #[serde(default)]
+        pub helmsman: HelmsmanFile,
+        /// Cross-track limit terms (beam and LOA come from each ship).
+        #[serde(default)]
+        pub xtl: XtlFile,
+        /// Search of the simulation-optimal WOP.
+        #[serde(default)]
+        pub optimal: OptimalFile,
+        /// A route whose alterations are also planned (optional).
+        pub route: Option<RouteFile>,
+        /// Ships (at least one).
+        #[serde(default)]
+        pub ship: Vec<ShipEntryFile>,
+    }
 }
 
 /// `[simulation]`.
@@ -49,7 +47,7 @@ pub struct SimulationFile {
     /// Course alterations of the test course \[deg\] (default 10, 20, …, 90).
     pub course_changes_deg: Option<Vec<f64>>,
     /// Sides of the test course, `"stbd"` and/or `"port"` (default both).
-    pub sides: Option<Vec<String>>,
+    pub sides: Option<Vec<Side>>,
 }
 
 /// `[helmsman]` (defaults in [`HelmsmanFile::DEFAULT`]).
@@ -105,8 +103,9 @@ pub struct XtlFile {
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OptimalFile {
-    /// `"powell"` (default) or `"hooke-jeeves"`.
-    pub method: Option<String>,
+    /// `"powell"` (default) or `"hooke-jeeves"` (the kit's method enum; the planner runs one
+    /// local search, so not `"portfolio"`).
+    pub method: Option<Method>,
     /// Lower bound of the wheel-over distance of the bridge \[nm\] (default 0; the bounds are
     /// widened to contain the methods' own wheel-over points).
     pub min_wop_nm: Option<f64>,
@@ -249,7 +248,7 @@ pub struct Scenario {
     /// Test course alterations \[deg\].
     pub course_changes_deg: Vec<f64>,
     /// Test course sides.
-    pub sides: Vec<TurnSide>,
+    pub sides: Vec<Side>,
     /// Helmsman.
     pub helmsman: Helmsman,
     /// XTL terms; `beam_m` and `loa_m` are replaced per ship.
@@ -262,22 +261,21 @@ pub struct Scenario {
     pub ships: Vec<ShipEntry>,
 }
 
-struct Check<'a> {
-    file: &'a str,
-}
+/// The range checks of the planner's optional fields.
+struct Check;
 
-impl Check<'_> {
-    fn err(&self, field: &str, value: impl std::fmt::Display, reason: &str) -> PlannerError {
-        PlannerError::invalid(self.file, field, value, reason)
+impl Check {
+    fn err(&self, field: &str, value: impl std::fmt::Display, reason: &str) -> Problem {
+        Problem::Field(FieldError::new(field, value, reason))
     }
-    fn positive(&self, field: &str, v: Option<f64>, default: f64) -> Result<f64, PlannerError> {
+    fn positive(&self, field: &str, v: Option<f64>, default: f64) -> Result<f64, Problem> {
         match v {
             None => Ok(default),
             Some(x) if x.is_finite() && x > 0.0 => Ok(x),
             Some(x) => Err(self.err(field, x, "expected a finite value > 0")),
         }
     }
-    fn non_negative(&self, field: &str, v: Option<f64>, default: f64) -> Result<f64, PlannerError> {
+    fn non_negative(&self, field: &str, v: Option<f64>, default: f64) -> Result<f64, Problem> {
         match v {
             None => Ok(default),
             Some(x) if x.is_finite() && x >= 0.0 => Ok(x),
@@ -287,21 +285,13 @@ impl Check<'_> {
 }
 
 impl ScenarioFile {
-    /// Parses TOML text; `origin` names the file in messages.
-    pub fn from_toml(text: &str, origin: &str) -> Result<Self, PlannerError> {
-        toml::from_str(text).map_err(|e| PlannerError::Parse {
-            file: origin.to_string(),
-            message: e.to_string().trim_end().replace('\n', " | "),
-        })
-    }
-
     /// Validates the file; relative paths (ship files, land GeoJSON) are resolved against
     /// `base_dir`.
-    pub fn validate(&self, origin: &str, base_dir: &Path) -> Result<Scenario, PlannerError> {
-        let c = Check { file: origin };
-        if self.name.trim().is_empty() {
-            return Err(c.err("name", "\"\"", "expected a non-empty name"));
-        }
+    ///
+    /// The [`Problem`] it returns is placed in the file's text by [`from_source`].
+    pub fn validate(&self, origin: &str, base_dir: &Path) -> Result<Scenario, Problem> {
+        let c = Check;
+        front::scenario::header(&self.name)?;
         let sim = &self.simulation;
         let dt_s = c.positive("simulation.dt_s", sim.dt_s, 1.0)?;
         if dt_s > 10.0 {
@@ -330,32 +320,15 @@ impl ScenarioFile {
             }
         };
         let sides = match &sim.sides {
-            None => vec![TurnSide::Starboard, TurnSide::Port],
-            Some(v) => {
-                if v.is_empty() {
-                    return Err(c.err(
-                        "simulation.sides",
-                        "[]",
-                        "expected \"stbd\" and/or \"port\"",
-                    ));
-                }
-                let mut out = Vec::new();
-                for (i, s) in v.iter().enumerate() {
-                    let side = match s.to_ascii_lowercase().as_str() {
-                        "stbd" | "starboard" => TurnSide::Starboard,
-                        "port" => TurnSide::Port,
-                        _ => {
-                            return Err(c.err(
-                                &format!("simulation.sides[{i}]"),
-                                format!("{s:?}"),
-                                "expected \"stbd\" or \"port\"",
-                            ))
-                        }
-                    };
-                    out.push(side);
-                }
-                out
+            None => vec![Side::Starboard, Side::Port],
+            Some(v) if v.is_empty() => {
+                return Err(c.err(
+                    "simulation.sides",
+                    "[]",
+                    "expected \"stbd\" and/or \"port\"",
+                ))
             }
+            Some(v) => v.clone(),
         };
 
         let h = &self.helmsman;
@@ -464,17 +437,16 @@ impl ScenarioFile {
         };
 
         let o = &self.optimal;
-        let method = match o.method.as_deref() {
-            None | Some("powell") => OptimalMethod::Powell,
-            Some("hooke-jeeves") => OptimalMethod::HookeJeeves,
-            Some(m) => {
-                return Err(c.err(
+        let method =
+            match o.method {
+                None | Some(Method::Powell) => OptimalMethod::Powell,
+                Some(Method::HookeJeeves) => OptimalMethod::HookeJeeves,
+                Some(m) => return Err(c.err(
                     "optimal.method",
-                    format!("{m:?}"),
-                    "expected \"powell\" or \"hooke-jeeves\"",
-                ))
-            }
-        };
+                    front::source::quoted(m.name()),
+                    "expected \"powell\" or \"hooke-jeeves\" (the planner runs one local search)",
+                )),
+            };
         let min_wop_nm = match o.min_wop_nm {
             None => 0.0,
             Some(v) if v.is_finite() && v.abs() <= 5.0 => v,
@@ -550,38 +522,19 @@ impl ScenarioFile {
     }
 }
 
-fn resolve(base_dir: &Path, p: &str) -> PathBuf {
-    let path = Path::new(p);
-    if path.is_absolute() {
-        path.to_path_buf()
-    } else {
-        base_dir.join(path)
-    }
-}
-
 fn validate_ship(
     c: &Check,
     i: usize,
     s: &ShipEntryFile,
     base_dir: &Path,
-) -> Result<ShipEntry, PlannerError> {
+) -> Result<ShipEntry, Problem> {
     let f = |k: &str| format!("ship[{i}].{k}");
-    let scale = s.scale.clone().unwrap_or_else(|| "full".to_string());
-    let ship = front::ship::load_field(&s.name, &scale, base_dir, &f("name"), &f("scale"))
-        .map_err(|e| match e {
-            Ok(fe) => PlannerError::InvalidField {
-                file: c.file.to_string(),
-                field: fe.field,
-                value: fe.value,
-                reason: fe.reason,
-            },
-            Err(located) => PlannerError::Located(located),
-        })?;
+    let scale = s.scale.as_deref().unwrap_or("full");
+    let ship = front::scenario::ship(&s.name, scale, base_dir, &format!("ship[{i}]"))?;
     let p = ship.particulars;
     let speed_mps = match s.speed_kn {
         None => p.approach_speed,
-        Some(v) if v.is_finite() && v > 0.0 && v <= 40.0 => v * crate::METRES_PER_NM / 3600.0,
-        Some(v) => return Err(c.err(&f("speed_kn"), v, "expected 0 < speed <= 40 kn")),
+        Some(v) => front::scenario::speed_kn(&f("speed_kn"), v)? * crate::METRES_PER_NM / 3600.0,
     };
     let max_deg = p.rudder_max.to_degrees();
     let rudder_deg = match s.rudder_deg {
@@ -627,7 +580,7 @@ fn validate_ship(
     })
 }
 
-fn validate_route(c: &Check, r: &RouteFile, base_dir: &Path) -> Result<Route, PlannerError> {
+fn validate_route(c: &Check, r: &RouteFile, base_dir: &Path) -> Result<Route, Problem> {
     if r.waypoints.len() < 3 {
         return Err(c.err(
             "route.waypoints",
@@ -685,7 +638,7 @@ fn validate_route(c: &Check, r: &RouteFile, base_dir: &Path) -> Result<Route, Pl
     let (land, land_file) = match &r.land_geojson {
         None => (None, None),
         Some(name) => {
-            let path = resolve(base_dir, name);
+            let path = front::ship::joined(base_dir, name);
             let text = front::source::read_text(&path)
                 .map_err(|e| c.err("route.land_geojson", format!("{name:?}"), &e.to_string()))?;
             let file = path.display().to_string();
@@ -723,42 +676,15 @@ fn validate_route(c: &Check, r: &RouteFile, base_dir: &Path) -> Result<Route, Pl
 }
 
 /// Reads and validates a scenario file, every error located in it
-/// (`FILE:LINE:COL: invalid FIELD = VALUE: REASON`, see `front::Source`).
+/// (`FILE:LINE:COL: invalid FIELD = VALUE: REASON`, see `front::scenario`).
 pub fn load(path: &Path) -> Result<Scenario, PlannerError> {
-    let src = front::Source::read(path).map_err(PlannerError::Located)?;
-    from_source(&src, &front::source::base_of(path))
+    let file = path.display().to_string();
+    front::scenario::load(path, |raw: ScenarioFile, base| raw.validate(&file, base))
+        .map_err(PlannerError::Located)
 }
 
 /// Parses and validates scenario text (`src.file` names it, `base` resolves its paths).
 pub fn from_source(src: &front::Source, base: &Path) -> Result<Scenario, PlannerError> {
-    let raw: ScenarioFile = src.parse().map_err(PlannerError::Located)?;
-    raw.validate(&src.file, base).map_err(|e| match e {
-        PlannerError::InvalidField {
-            field,
-            value,
-            reason,
-            ..
-        } => {
-            // Candidates for "did you mean": built-in ships for a ship name, else the names
-            // the reason itself lists.
-            let candidates: Vec<String> = if field.ends_with(".name") {
-                front::ship::built_in_names()
-                    .into_iter()
-                    .map(String::from)
-                    .collect()
-            } else if reason.starts_with("expected") {
-                reason
-                    .split('"')
-                    .skip(1)
-                    .step_by(2)
-                    .map(String::from)
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            let e = front::FieldError::new(field, value, reason).with_candidates(&candidates);
-            PlannerError::Located(src.invalid(&e))
-        }
-        e => e,
-    })
+    front::scenario::check(src, |raw: ScenarioFile| raw.validate(&src.file, base))
+        .map_err(PlannerError::Located)
 }

@@ -19,37 +19,11 @@ use shipdyn::manoeuvre::{approach_state, turning_circle, TurningSettings};
 use shipdyn::state::Orders;
 use shipdyn::Ship;
 
+/// Side of a course alteration: shipdyn's, the one turning-side type of the project.
+pub use shipdyn::manoeuvre::Side;
+
 use super::PlannerError;
 use crate::{max_cross_track, Axes, TrackLeg, XtdSummary, METRES_PER_NM};
-
-/// Side of a course alteration.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum TurnSide {
-    /// To starboard (positive rudder, heading increases).
-    #[serde(rename = "stbd")]
-    Starboard,
-    /// To port.
-    Port,
-}
-
-impl TurnSide {
-    /// +1 for starboard, −1 for port.
-    pub fn sign(self) -> f64 {
-        match self {
-            TurnSide::Starboard => 1.0,
-            TurnSide::Port => -1.0,
-        }
-    }
-
-    /// `"stbd"` or `"port"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            TurnSide::Starboard => "stbd",
-            TurnSide::Port => "port",
-        }
-    }
-}
 
 /// Longitudinal positions on the ship, body `x` forward of midship \[m\].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -80,7 +54,7 @@ impl ShipGeometry {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TurningIndices {
     /// `"stbd"` or `"port"`.
-    pub side: TurnSide,
+    pub side: Side,
     /// Rudder angle of the turn \[deg\] (magnitude).
     pub rudder_deg: f64,
     /// Approach speed \[kn\].
@@ -107,7 +81,7 @@ pub struct TurningIndices {
 /// (exact for a rigid body: at 90° the CG offset points toward the turn).
 pub fn turning_indices(
     ship: &Ship,
-    side: TurnSide,
+    side: Side,
     rudder_deg: f64,
     speed_mps: f64,
     lcg_m: f64,
@@ -200,7 +174,7 @@ pub struct AlterationRun {
     /// Course change \[deg\] (magnitude).
     pub course_change_deg: f64,
     /// Side.
-    pub side: TurnSide,
+    pub side: Side,
     /// Rudder angle at the wheel-over \[deg\] (magnitude).
     pub rudder_deg: f64,
     /// Time after the wheel-over \[s\].
@@ -239,7 +213,7 @@ pub fn simulate_alteration(
     ship: &Ship,
     speed_mps: f64,
     course_change_deg: f64,
-    side: TurnSide,
+    side: Side,
     rudder_deg: f64,
     helm: &Helmsman,
     reference_x_m: f64,
