@@ -96,9 +96,8 @@ impl From<EnvelopeError> for front::Error {
             EnvelopeError::Located(e) => e,
             EnvelopeError::Invalid { .. } => front::Error::input(e.to_string()),
             EnvelopeError::Gather(m) => front::Error::input(m),
-            EnvelopeError::Scenario(ref s) if matches!(**s, ScenarioError::Ship { ref source, .. } if !source.is_run_failure()) => {
-                front::Error::input(e.to_string())
-            }
+            // The boundary's own error, already classified.
+            EnvelopeError::Scenario(s) => *s,
             other => front::Error::run(other.to_string()),
         }
     }
@@ -598,7 +597,7 @@ impl Envelope {
                 }
             };
             let mut sc = Scenario::from_file(r, &base_sc.file, &base_dir).map_err(|e| match e {
-                ScenarioError::Located(e) => EnvelopeError::Located(e),
+                front::scenario::Problem::Located(e) => EnvelopeError::Located(e),
                 e => bad(&field, &quoted(s), &e.to_string()),
             })?;
             sc.raw.optimizer.max_evals = base_sc.raw.optimizer.max_evals;
