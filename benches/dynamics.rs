@@ -63,9 +63,13 @@ fn bench(c: &mut Criterion) {
     c.bench_function("rk4_step", |b| {
         b.iter(|| step(black_box(&ship), &Calm, black_box(&s), &orders, 1.0))
     });
-    // The 35° turn at the manoeuvre default step (front::report::default_dt), 16 s and 1 s.
+    // The 35° turn at the manoeuvre default step (front::report::default_dt), 16 s and 1 s
+    // (each once: the default is 1 s for full-scale KVLCC2 today).
     let default_full = front::report::default_dt(&ship);
-    for dt in [default_full, 16.0, 1.0] {
+    let mut steps = vec![default_full, 16.0, 1.0];
+    steps.sort_by(f64::total_cmp);
+    steps.dedup();
+    for dt in steps {
         let settings = TurningSettings::new(35f64.to_radians(), dt);
         c.bench_function(&format!("turning_circle_35deg_360deg_dt{dt:.3}s"), |b| {
             b.iter(|| turning_circle(black_box(&ship), &Calm, &settings).expect("turn"))

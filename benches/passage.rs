@@ -29,12 +29,13 @@ fn bench(c: &mut Criterion) {
         let cache = passage::optim::StagedCache::new(&passage, 8);
         let mut a = orders.clone();
         let last = a.len() - 1;
-        let (x0, x1) = (a[last], a[last] + 5.0);
-        let mut flip = false;
+        let x0 = a[last];
+        let mut k = 0u64;
         c.bench_function("passage_cost_evaluation_prefix_cached_last_stage", |b| {
             b.iter(|| {
-                flip = !flip;
-                a[last] = if flip { x1 } else { x0 };
+                // A new last order every call (never a whole-point hit), the same prefix.
+                k += 1;
+                a[last] = x0 + 1e-3 * (k % 10_000) as f64;
                 cache.cost(black_box(&a))
             })
         });
