@@ -9,3 +9,4 @@ mod identify;
 mod maneuver;
 mod optimize;
 mod recording;
+mod route;

@@ -49,6 +49,11 @@ pub enum Command {
     Identify(crate::commands::identify::IdentifyArgs),
     /// Synthetic sea trials (turns and zigzags with sensor noise) as trial CSVs.
     Trials(crate::commands::trials::TrialsArgs),
+    /// Weather routing (seed 001): great circle vs the seed's Powell vs DP + Powell, fuel per case.
+    Route(crate::commands::route::RouteArgs),
+    /// Weather fields: the synthetic December 2008 field as CF NetCDF.
+    #[command(subcommand)]
+    Weather(crate::commands::weather::WeatherCommand),
 }
 
 /// `shiproute optimize`.

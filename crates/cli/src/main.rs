@@ -72,6 +72,8 @@ fn main() -> ExitCode {
         args::Command::Envelope(e) => commands::envelope::run(e),
         args::Command::Identify(i) => commands::identify::run(i),
         args::Command::Trials(t) => commands::trials::run(t),
+        args::Command::Route(r) => commands::route::run(r),
+        args::Command::Weather(w) => commands::weather::run(w),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

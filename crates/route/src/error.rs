@@ -24,6 +24,9 @@ pub enum Error {
         /// Longitude \[deg\].
         lon: f64,
     },
+    /// Bad input that is no single field (weather not covering a case), one line.
+    #[error("{0}")]
+    Input(String),
     /// The voyage did not reach the end of its path.
     #[error("voyage did not arrive: {0}")]
     NotArrived(String),

@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 use crate::optimize::{optimize_route, Optimized, RouteSearch};
 use crate::path::RoutePath;
 use crate::voyage::{Autopilot, VoyageResult, VoyageSettings};
+use front::FieldError;
 use serde::{Deserialize, Serialize};
 use shipdyn::environment::Conditions;
 use std::path::{Path, PathBuf};
@@ -144,136 +145,282 @@ fn default_scale() -> String {
     "full".into()
 }
 
-fn check(field: &str, v: f64, ok: bool, expected: &str) -> Result<()> {
+/// `Ok` when `ok` holds for a finite `v`, else a [`FieldError`] naming the field, the value
+/// and `expected`.
+fn check(field: &str, v: f64, ok: bool, expected: &str) -> std::result::Result<(), FieldError> {
     if ok && v.is_finite() {
         Ok(())
     } else {
-        Err(Error::invalid(field, v, expected))
+        Err(FieldError::new(
+            field,
+            front::source::short_number(v),
+            expected,
+        ))
     }
 }
 
+/// The modes of `voyage.mode`.
+pub const MODES: [&str; 1] = ["fixed_rpm"];
+/// The values of `voyage.directions`.
+pub const DIRECTIONS: [&str; 2] = ["outbound", "return"];
+
 impl Scenario {
-    /// Parses and checks a scenario; `origin` names it in errors.
-    pub fn from_toml(text: &str, origin: &str, base_dir: &Path) -> Result<Scenario> {
-        let mut s: Scenario = toml::from_str(text)
-            .map_err(|e| Error::invalid(origin, "TOML", &e.to_string().replace('\n', " ")))?;
-        s.base_dir = base_dir.to_path_buf();
-        let v = &s.voyage;
+    /// Checks every field against its allowed range, the first failure as a [`FieldError`]
+    /// (dotted field, value as written, what is allowed, names a misspelt value may have
+    /// meant); the ship and the files named are checked by [`from_source`].
+    pub fn validate(&self) -> std::result::Result<(), FieldError> {
+        front::safe_name("name", &self.name)?;
+        let v = &self.voyage;
         for (name, p) in [("voyage.from", &v.from), ("voyage.to", &v.to)] {
-            check(
-                &format!("{name}.lat"),
-                p.lat,
-                p.lat.abs() <= 90.0,
-                "expected -90..90 deg",
-            )?;
-            check(
-                &format!("{name}.lon"),
-                p.lon,
-                p.lon.abs() <= 180.0,
-                "expected -180..180 deg",
-            )?;
+            front::safe_name(&format!("{name}.name"), &p.name)?;
+            front::in_range(&format!("{name}.lat"), p.lat, -90.0, 90.0, "deg")?;
+            front::in_range(&format!("{name}.lon"), p.lon, -180.0, 180.0, "deg")?;
+        }
+        if waterway::ocean::Geodesic::new(
+            LatLon::new(v.from.lat, v.from.lon),
+            LatLon::new(v.to.lat, v.to.lon),
+        )
+        .is_none_or(|g| g.distance < 10.0 * METRES_PER_NM)
+        {
+            return Err(FieldError::new(
+                "voyage.to",
+                format!("{}, {}", v.to.lat, v.to.lon),
+                "expected an end at least 10 nm from voyage.from and not antipodal to it",
+            ));
         }
         check(
             "voyage.speed_kn",
             v.speed_kn,
             v.speed_kn > 0.0 && v.speed_kn <= 40.0,
-            "expected 0 < speed <= 40 kn",
+            "expected 0 < speed_kn <= 40 kn",
         )?;
         check(
             "voyage.dt_s",
             v.dt_s,
             v.dt_s > 0.0 && v.dt_s <= 20.0,
-            "expected 0 < dt <= 20 s (RK4 diverges near 30 s)",
+            "expected 0 < dt_s <= 20 s (RK4 diverges near 30 s)",
         )?;
-        if v.mode != "fixed_rpm" {
-            return Err(Error::invalid(
+        if !MODES.contains(&v.mode.as_str()) {
+            return Err(FieldError::new(
                 "voyage.mode",
-                &v.mode,
-                "expected \"fixed_rpm\" (fixed ETA is not implemented)",
-            ));
+                front::source::quoted(&v.mode),
+                "expected \"fixed_rpm\" (the seed's mode; fixed ETA is not implemented)",
+            )
+            .with_candidates(&MODES));
         }
-        if v.directions.is_empty()
-            || v.directions
-                .iter()
-                .any(|d| d != "outbound" && d != "return")
-        {
-            return Err(Error::invalid(
+        if v.directions.is_empty() {
+            return Err(FieldError::new(
                 "voyage.directions",
-                format!("{:?}", v.directions),
+                "[]",
                 "expected one or both of \"outbound\", \"return\"",
             ));
         }
+        for (i, d) in v.directions.iter().enumerate() {
+            if !DIRECTIONS.contains(&d.as_str()) {
+                return Err(FieldError::new(
+                    format!("voyage.directions[{i}]"),
+                    front::source::quoted(d),
+                    "expected \"outbound\" (from -> to) or \"return\" (to -> from)",
+                )
+                .with_candidates(&DIRECTIONS));
+            }
+            if v.directions[..i].contains(d) {
+                return Err(FieldError::new(
+                    format!("voyage.directions[{i}]"),
+                    front::source::quoted(d),
+                    "given twice",
+                ));
+            }
+        }
         if v.departures_utc.is_empty() {
-            return Err(Error::invalid(
+            return Err(FieldError::new(
                 "voyage.departures_utc",
                 "[]",
-                "expected at least one departure",
+                "expected at least one departure (ISO 8601 UTC, e.g. \"2008-12-06T00:00Z\")",
             ));
         }
-        for d in &v.departures_utc {
-            weather::time::parse_iso(d, "voyage.departures_utc")?;
+        for (i, d) in v.departures_utc.iter().enumerate() {
+            let field = format!("voyage.departures_utc[{i}]");
+            if let Err(e) = weather::time::parse_iso(d, &field) {
+                let reason = match e {
+                    weather::Error::Invalid { expected, .. } => expected,
+                    e => e.to_string(),
+                };
+                return Err(FieldError::new(
+                    field,
+                    front::source::quoted(d),
+                    format!("{reason} (expected ISO 8601 UTC, e.g. \"2008-12-06T00:00Z\")"),
+                ));
+            }
+            if v.departures_utc[..i].contains(d) {
+                return Err(FieldError::new(
+                    field,
+                    front::source::quoted(d),
+                    "given twice",
+                ));
+            }
         }
-        let a = &s.autopilot;
-        check(
+        let a = &self.autopilot;
+        front::in_range(
             "autopilot.c0_deg_per_100m",
             a.c0_deg_per_100m,
-            a.c0_deg_per_100m >= 0.0,
-            "expected >= 0",
+            0.0,
+            100.0,
+            "deg per 100 m",
         )?;
-        check("autopilot.c1", a.c1, a.c1 >= 0.0, "expected >= 0")?;
-        check("autopilot.c2_s", a.c2_s, a.c2_s >= 0.0, "expected >= 0")?;
+        front::in_range("autopilot.c1", a.c1, 0.0, 100.0, "deg per deg")?;
+        front::in_range("autopilot.c2_s", a.c2_s, 0.0, 1000.0, "s")?;
         check(
             "autopilot.rudder_limit_deg",
             a.rudder_limit_deg,
             a.rudder_limit_deg > 0.0 && a.rudder_limit_deg <= 35.0,
-            "expected 0 < limit <= 35 deg",
+            "expected 0 < rudder_limit_deg <= 35 deg",
         )?;
-        let q = &s.search;
+        let q = &self.search;
         if q.control_points == 0 || q.control_points > 20 {
-            return Err(Error::invalid(
+            return Err(FieldError::new(
                 "search.control_points",
                 q.control_points,
-                "expected 1 to 20",
+                "expected 1 <= control_points <= 20",
             ));
         }
-        if q.max_evals == 0 || q.quick_max_evals == 0 {
-            return Err(Error::invalid(
-                "search.max_evals",
-                q.max_evals.min(q.quick_max_evals),
-                "expected >= 1",
-            ));
-        }
-        for (name, x) in [
-            ("search.max_offset_nm", q.max_offset_nm),
-            ("search.stage_nm", q.stage_nm),
-            ("search.lattice_step_nm", q.lattice_step_nm),
-            ("search.lattice_jump_nm", q.lattice_jump_nm),
+        for (name, n) in [
+            ("search.max_evals", q.max_evals),
+            ("search.quick_max_evals", q.quick_max_evals),
         ] {
-            check(name, x, x > 0.0, "expected > 0")?;
+            if n == 0 || n > 100_000 {
+                return Err(FieldError::new(
+                    name,
+                    n,
+                    "expected 1 <= evaluations <= 100000",
+                ));
+            }
         }
         check(
+            "search.max_offset_nm",
+            q.max_offset_nm,
+            q.max_offset_nm > 0.0 && q.max_offset_nm <= 3000.0,
+            "expected 0 < max_offset_nm <= 3000 nm",
+        )?;
+        check(
+            "search.stage_nm",
+            q.stage_nm,
+            q.stage_nm >= 10.0 && q.stage_nm <= 2000.0,
+            "expected 10 <= stage_nm <= 2000 nm",
+        )?;
+        check(
+            "search.lattice_step_nm",
+            q.lattice_step_nm,
+            q.lattice_step_nm >= 1.0 && q.lattice_step_nm <= 1000.0,
+            "expected 1 <= lattice_step_nm <= 1000 nm",
+        )?;
+        check(
+            "search.lattice_jump_nm",
+            q.lattice_jump_nm,
+            q.lattice_jump_nm > 0.0 && q.lattice_jump_nm <= 3000.0,
+            "expected 0 < lattice_jump_nm <= 3000 nm",
+        )?;
+        front::in_range(
             "search.lattice_offset_nm",
             q.lattice_offset_nm,
-            q.lattice_offset_nm >= 0.0,
-            "expected >= 0",
+            0.0,
+            3000.0,
+            "nm",
         )?;
-        Ok(s)
+        if q.lattice_offset_nm / q.lattice_step_nm > 200.0 {
+            return Err(FieldError::new(
+                "search.lattice_step_nm",
+                front::source::short_number(q.lattice_step_nm),
+                format!(
+                    "expected at most 200 lattice offsets each side (lattice_offset_nm / lattice_step_nm = {:.0})",
+                    q.lattice_offset_nm / q.lattice_step_nm
+                ),
+            ));
+        }
+        Ok(())
     }
 
-    /// Reads a scenario file.
-    pub fn load(path: &Path) -> Result<Scenario> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Error::invalid(
-                path.display().to_string(),
-                "file",
-                &format!("cannot read: {e}"),
-            )
-        })?;
-        let base = path.parent().unwrap_or(Path::new("."));
-        Scenario::from_toml(&text, &path.display().to_string(), base)
+    /// The checks that need the files the scenario names (relative to `base_dir`): the
+    /// ship, the weather files and the land mask exist.
+    fn check_files(
+        &self,
+    ) -> std::result::Result<(), std::result::Result<FieldError, front::Error>> {
+        front::ship::load_field(&self.ship, &self.scale, &self.base_dir, "ship", "scale")?;
+        for (i, f) in self.weather.files.iter().enumerate() {
+            if let Some(why) = front::source::file_problem(&self.base_dir.join(f)) {
+                return Err(Ok(FieldError::new(
+                    format!("weather.files[{i}]"),
+                    front::source::quoted(&f.display().to_string()),
+                    why,
+                )));
+            }
+        }
+        if let Some(f) = &self.land.file {
+            if let Some(why) = front::source::file_problem(&self.base_dir.join(f)) {
+                return Err(Ok(FieldError::new(
+                    "land.file",
+                    front::source::quoted(&f.display().to_string()),
+                    why,
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Parses and checks scenario text; `origin` names it in errors, `base_dir` resolves its
+    /// paths (errors located as in [`from_source`]).
+    pub fn from_toml(
+        text: &str,
+        origin: &str,
+        base_dir: &Path,
+    ) -> std::result::Result<Scenario, front::Error> {
+        from_source(&front::Source::new(origin, text), base_dir)
+    }
+
+    /// Reads a scenario file (see [`load`]).
+    pub fn load(path: &Path) -> std::result::Result<Scenario, front::Error> {
+        load(path)
     }
 }
 
+/// Reads and checks a scenario file, every error one line located in it:
+/// `FILE:LINE:COL: invalid FIELD = VALUE: what is allowed` (see `front::Source`).
+pub fn load(path: &Path) -> std::result::Result<Scenario, front::Error> {
+    let src = front::Source::read(path)?;
+    from_source(&src, &front::source::base_of(path))
+}
+
+/// Parses and checks the scenario in `src` (a file's text, or TOML made from a Python dict,
+/// where messages name the field without a position); `base` resolves the paths in it.
+pub fn from_source(
+    src: &front::Source,
+    base: &Path,
+) -> std::result::Result<Scenario, front::Error> {
+    let mut s: Scenario = src.parse()?;
+    s.base_dir = base.to_path_buf();
+    s.validate().map_err(|e| src.invalid(&e))?;
+    s.check_files().map_err(|e| match e {
+        Ok(f) => src.invalid(&f),
+        Err(e) => e,
+    })?;
+    Ok(s)
+}
+
+/// The boundary's classification: bad input (a field, a file, weather that does not cover the
+/// voyage, a route start on land) exits 2, a voyage that did not arrive exits 1.
+impl From<Error> for front::Error {
+    fn from(e: Error) -> front::Error {
+        match e {
+            Error::Invalid {
+                field,
+                value,
+                expected,
+            } => front::Error::input(format!("invalid {field} = {value}: {expected}")),
+            Error::NotArrived(_) => front::Error::run(e.to_string()),
+            e => front::Error::input(e.to_string()),
+        }
+    }
+}
 /// Figures of one route in a case.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RouteFigures {
@@ -404,50 +551,192 @@ pub fn run_scenario(
     threads: Option<usize>,
     quick: bool,
 ) -> Result<Report> {
-    let ship = front::ship::load(&s.ship, &s.scale)
-        .map_err(|e| Error::invalid("ship", &s.ship, &e.message))?;
-    let u = s.voyage.speed_kn * METRES_PER_NM / 3600.0;
-    let n = shipdyn::propulsion::rps_for_speed(&ship, u, &Conditions::default(), 0.0)
-        .map_err(|e| Error::invalid("voyage.speed_kn", s.voyage.speed_kn, &e.to_string()))?;
-    let a = &s.autopilot;
-    let autopilot = Autopilot {
-        c0: a.c0_deg_per_100m.to_radians() / 100.0,
-        c1: a.c1,
-        c2: a.c2_s,
-        rudder_limit: a.rudder_limit_deg.to_radians(),
-    };
-    let q = &s.search;
-    let land = match &s.land.file {
-        Some(f) => Some(std::sync::Arc::new(crate::land::LandMask::load(
-            &s.base_dir.join(f),
-        )?)),
-        None => None,
-    };
-    let search = RouteSearch {
-        control_points: q.control_points,
-        max_offset_nm: q.max_offset_nm,
-        max_evals: if quick {
-            q.quick_max_evals
+    run_scenario_observed(s, field, threads, quick, &|_, _, _| {})
+}
+
+/// Where the scenario's weather comes from, for messages.
+pub fn weather_origin(s: &Scenario) -> String {
+    if s.weather.files.is_empty() {
+        "synthetic weather (weather::synth, December 2008)".into()
+    } else {
+        let names: Vec<String> = s
+            .weather
+            .files
+            .iter()
+            .map(|f| s.base_dir.join(f).display().to_string())
+            .collect();
+        format!("weather.files {}", names.join(", "))
+    }
+}
+
+/// What the cases of a scenario share: the ship, its propeller speed, the autopilot, the
+/// search budgets and the DP lattice (quick or full).
+pub struct Setup {
+    /// The ship.
+    pub ship: shipdyn::Ship,
+    /// Calm-water speed \[m/s\].
+    pub u: f64,
+    /// Propeller speed for `u` in calm water \[rev/s\] (mode `fixed_rpm`).
+    pub n: f64,
+    /// Autopilot of seed eq. 17.
+    pub autopilot: Autopilot,
+    /// Powell's settings (land mask included).
+    pub search: RouteSearch,
+    /// The DP lattice.
+    pub lattice: Lattice,
+    /// Time step \[s\].
+    pub dt: f64,
+}
+
+impl Setup {
+    /// The shared settings of `s` (`quick`: the quick budget, a lattice twice as coarse, twice
+    /// the time step up to 20 s).
+    pub fn new(s: &Scenario, quick: bool) -> Result<Setup> {
+        let ship = front::ship::load_in(&s.ship, &s.scale, &s.base_dir).map_err(|e| {
+            Error::invalid(
+                "ship",
+                &s.ship,
+                &match e {
+                    front::ship::ShipProblem::UnknownName => {
+                        "not a built-in ship nor a file".into()
+                    }
+                    front::ship::ShipProblem::Scale { reason } => reason,
+                    front::ship::ShipProblem::File(e) => e.message,
+                },
+            )
+        })?;
+        let u = s.voyage.speed_kn * METRES_PER_NM / 3600.0;
+        let n = shipdyn::propulsion::rps_for_speed(&ship, u, &Conditions::default(), 0.0)
+            .map_err(|e| Error::invalid("voyage.speed_kn", s.voyage.speed_kn, &e.to_string()))?;
+        let a = &s.autopilot;
+        let autopilot = Autopilot {
+            c0: a.c0_deg_per_100m.to_radians() / 100.0,
+            c1: a.c1,
+            c2: a.c2_s,
+            rudder_limit: a.rudder_limit_deg.to_radians(),
+        };
+        let q = &s.search;
+        let land = match &s.land.file {
+            Some(f) => Some(std::sync::Arc::new(crate::land::LandMask::load(
+                &s.base_dir.join(f),
+            )?)),
+            None => None,
+        };
+        let search = RouteSearch {
+            control_points: q.control_points,
+            max_offset_nm: q.max_offset_nm,
+            max_evals: if quick {
+                q.quick_max_evals
+            } else {
+                q.max_evals
+            },
+            land,
+            ..RouteSearch::default()
+        };
+        let lattice = Lattice {
+            stage_nm: if quick { 2.0 * q.stage_nm } else { q.stage_nm },
+            max_offset_nm: q.lattice_offset_nm,
+            offset_step_nm: if quick {
+                2.0 * q.lattice_step_nm
+            } else {
+                q.lattice_step_nm
+            },
+            max_jump_nm: q.lattice_jump_nm,
+        };
+        // --quick: twice the step, up to 20 s (fuel within 1e-6 of dt 1 s in the tests).
+        let dt = if quick {
+            (2.0 * s.voyage.dt_s).min(20.0).max(s.voyage.dt_s)
         } else {
-            q.max_evals
-        },
-        land: land.clone(),
-        ..RouteSearch::default()
+            s.voyage.dt_s
+        };
+        Ok(Setup {
+            ship,
+            u,
+            n,
+            autopilot,
+            search,
+            lattice,
+            dt,
+        })
+    }
+
+    /// The voyage settings of a departure on a great circle `gc_len` \[m\] long.
+    pub fn settings(&self, departure: f64, gc_len: f64, record_every: usize) -> VoyageSettings {
+        VoyageSettings {
+            departure,
+            dt: self.dt,
+            n: self.n,
+            autopilot: self.autopilot,
+            max_duration: 2.0 * gc_len / self.u,
+            record_every,
+        }
+    }
+}
+
+/// The ends of a case: (start, end) for `direction` (`outbound`: from → to).
+pub fn case_ends(s: &Scenario, direction: &str) -> (LatLon, LatLon) {
+    let from = LatLon::new(s.voyage.from.lat, s.voyage.from.lon);
+    let to = LatLon::new(s.voyage.to.lat, s.voyage.to.lon);
+    if direction == "return" {
+        (to, from)
+    } else {
+        (from, to)
+    }
+}
+
+/// Sails one reported route of `case` again (its offsets, the case's departure and
+/// direction), recording a track point about every `record_every_s` seconds: the time
+/// history behind a recording. Bit-identical to the voyage the report was made from.
+pub fn replay(
+    s: &Scenario,
+    field: &WeatherField,
+    setup: &Setup,
+    case: &CaseReport,
+    route: &RouteFigures,
+    record_every_s: f64,
+) -> Result<(RoutePath, VoyageResult)> {
+    let departure = weather::time::parse_iso(&case.departure_utc, "departure_utc")?;
+    let (a, b) = case_ends(s, &case.direction);
+    let gc_len = waterway::ocean::Geodesic::new(a, b)
+        .ok_or_else(|| {
+            Error::invalid("voyage", "from/to", "expected distinct, not antipodal ends")
+        })?
+        .distance;
+    let every = (record_every_s / setup.dt).round().max(1.0) as usize;
+    let settings = setup.settings(departure, gc_len, every);
+    let path = if route.offsets_nm.iter().all(|o| *o == 0.0) {
+        RoutePath::great_circle(a, b, setup.search.spacing)?
+    } else {
+        RoutePath::bezier(a, b, &route.offsets_nm, setup.search.spacing)?
     };
+    let v = crate::voyage::simulate_voyage(&setup.ship, Some(field), &path, setup.u, &settings)?;
+    Ok((path, v))
+}
+
+/// [`run_scenario`], calling `done(case index, report, wall seconds)` from the worker thread
+/// as each case finishes (progress; the wall time is not part of the report, which stays
+/// bit-identical for any number of threads).
+pub fn run_scenario_observed(
+    s: &Scenario,
+    field: &WeatherField,
+    threads: Option<usize>,
+    quick: bool,
+    done: &(dyn Fn(usize, &CaseReport, f64) + Sync),
+) -> Result<Report> {
+    let setup = Setup::new(s, quick)?;
+    let Setup {
+        ship,
+        u,
+        search,
+        lattice,
+        ..
+    } = &setup;
+    let u = *u;
+    let land = &search.land;
     // Every reported route is rechecked against the mask outside the optimiser.
     let clear = |p: &RoutePath| {
         land.as_ref()
             .is_none_or(|m| m.first_hit(p.points()).is_none())
-    };
-    let lattice = Lattice {
-        stage_nm: if quick { 2.0 * q.stage_nm } else { q.stage_nm },
-        max_offset_nm: q.lattice_offset_nm,
-        offset_step_nm: if quick {
-            2.0 * q.lattice_step_nm
-        } else {
-            q.lattice_step_nm
-        },
-        max_jump_nm: q.lattice_jump_nm,
     };
     let from = LatLon::new(s.voyage.from.lat, s.voyage.from.lon);
     let to = LatLon::new(s.voyage.to.lat, s.voyage.to.lon);
@@ -457,7 +746,8 @@ pub fn run_scenario(
             cases.push((d.clone(), dir.clone()));
         }
     }
-    let run_case = |(d, dir): &(String, String)| -> Result<CaseReport> {
+    let run_case = |(i, (d, dir)): (usize, &(String, String))| -> Result<CaseReport> {
+        let t0 = std::time::Instant::now();
         let departure = weather::time::parse_iso(d, "voyage.departures_utc")?;
         let (a, b, an, bn) = if dir == "outbound" {
             (from, to, &s.voyage.from.name, &s.voyage.to.name)
@@ -469,28 +759,23 @@ pub fn run_scenario(
                 Error::invalid("voyage", "from/to", "expected distinct, not antipodal ends")
             })?
             .distance;
-        let settings = VoyageSettings {
-            departure,
-            // --quick: twice the step, up to 20 s (fuel within 1e-6 of dt 1 s in the tests).
-            dt: if quick {
-                (2.0 * s.voyage.dt_s).min(20.0).max(s.voyage.dt_s)
-            } else {
-                s.voyage.dt_s
-            },
-            n,
-            autopilot,
-            max_duration: 2.0 * gc_len / u,
-            record_every: 0,
-        };
+        let settings = setup.settings(departure, gc_len, 0);
         // The weather must cover the great circle's box for the voyage's time.
         let gc = RoutePath::great_circle(a, b, search.spacing)?;
         let ((south, north), (west, east)) = gc.bounds();
-        field.check_covers(&weather::Extent {
-            lat: (south, north),
-            lon: Some((west, east)),
-            time: Some((departure, departure + 1.2 * gc_len / u)),
-        })?;
-        let r = optimize_route(&ship, Some(field), a, b, u, &settings, &search, &lattice)?;
+        field
+            .check_covers(&weather::Extent {
+                lat: (south, north),
+                lon: Some((west, east)),
+                time: Some((departure, departure + 1.2 * gc_len / u)),
+            })
+            .map_err(|e| {
+                Error::Input(format!(
+                    "{}: does not cover the case {an}-{bn} {d}: {e}",
+                    weather_origin(s)
+                ))
+            })?;
+        let r = optimize_route(ship, Some(field), a, b, u, &settings, search, lattice)?;
         let fig = |o: &Optimized| figures(&o.voyage, &o.path, &o.offsets_nm, clear(&o.path));
         let gcf = figures(
             &r.great_circle,
@@ -499,7 +784,7 @@ pub fn run_scenario(
             clear(&gc),
         );
         let saving_t = gcf.fuel_t - r.optimized.voyage.fuel / 1000.0;
-        Ok(CaseReport {
+        let report = CaseReport {
             name: format!("{an}-{bn} {d}"),
             direction: dir.clone(),
             departure_utc: weather::time::format_iso(departure),
@@ -512,10 +797,12 @@ pub fn run_scenario(
             dp_waypoints: r.dp.path.points().iter().map(|p| [p.lat, p.lon]).collect(),
             saving_t,
             evaluations: r.optimized.evaluations + 1,
-        })
+        };
+        done(i, &report, t0.elapsed().as_secs_f64());
+        Ok(report)
     };
     let results: Vec<Result<CaseReport>> = match threads {
-        Some(1) => cases.iter().map(run_case).collect(),
+        Some(1) => cases.iter().enumerate().map(run_case).collect(),
         _ => {
             use rayon::prelude::*;
             let mut b = rayon::ThreadPoolBuilder::new();
@@ -525,7 +812,7 @@ pub fn run_scenario(
             let pool = b
                 .build()
                 .map_err(|e| Error::invalid("threads", format!("{threads:?}"), &e.to_string()))?;
-            pool.install(|| cases.par_iter().map(run_case).collect())
+            pool.install(|| cases.par_iter().enumerate().map(run_case).collect())
         }
     };
     Ok(Report {
@@ -547,11 +834,12 @@ mod tests {
 
     #[test]
     fn the_transpacific_scenario_parses_and_bad_fields_are_named() {
-        let s = Scenario::from_toml(&scenario_text(), "transpacific.toml", Path::new(".")).unwrap();
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+        let s = Scenario::from_toml(&scenario_text(), "transpacific.toml", &dir).unwrap();
         assert_eq!(s.voyage.departures_utc.len(), 4);
         assert_eq!(s.voyage.directions, ["outbound", "return"]);
         let bad = scenario_text().replace("speed_kn = 25.0", "speed_kn = -3.0");
-        let e = Scenario::from_toml(&bad, "t.toml", Path::new("."))
+        let e = Scenario::from_toml(&bad, "t.toml", &dir)
             .unwrap_err()
             .to_string();
         assert!(
@@ -559,12 +847,12 @@ mod tests {
             "{e}"
         );
         let bad = scenario_text().replace("dt_s = 10.0", "dt_s = 60.0");
-        assert!(Scenario::from_toml(&bad, "t.toml", Path::new("."))
+        assert!(Scenario::from_toml(&bad, "t.toml", &dir)
             .unwrap_err()
             .to_string()
             .contains("voyage.dt_s"));
         let bad = scenario_text().replace("[voyage]", "[voyage]\nbogus = 1");
-        let e = Scenario::from_toml(&bad, "t.toml", Path::new("."))
+        let e = Scenario::from_toml(&bad, "t.toml", &dir)
             .unwrap_err()
             .to_string();
         assert!(e.contains("t.toml") && e.contains("bogus"), "{e}");

@@ -102,8 +102,39 @@ pub struct VoyageResult {
     pub arrival_xte: f64,
     /// Steps taken.
     pub steps: usize,
-    /// Recorded (t \[s from departure\], position, heading \[rad\]).
-    pub track: Vec<(f64, LatLon, f64)>,
+    /// Recorded points (every `record_every` steps and at arrival).
+    pub track: Vec<TrackPoint>,
+}
+
+/// One recorded instant of a voyage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackPoint {
+    /// Time from departure \[s\].
+    pub t: f64,
+    /// Position (midship).
+    pub pos: LatLon,
+    /// Heading \[rad, clockwise from north\].
+    pub psi: f64,
+    /// Surge, sway velocity through the water \[m/s\].
+    pub u: f64,
+    /// Sway velocity \[m/s\].
+    pub v: f64,
+    /// Yaw rate \[rad/s\].
+    pub r: f64,
+    /// Rudder angle \[rad\].
+    pub delta: f64,
+    /// Propeller speed \[rev/s\].
+    pub n: f64,
+    /// Cross-track distance from the route \[m, + starboard\].
+    pub xte: f64,
+    /// Brake power \[W\].
+    pub brake_power: f64,
+    /// Fuel rate \[kg/s\].
+    pub fuel_rate: f64,
+    /// Fuel burnt since departure \[kg\].
+    pub fuel: f64,
+    /// The weather met (wind, waves, current).
+    pub conditions: Conditions,
 }
 
 /// Position and motion state of the ship on the ocean.
@@ -222,6 +253,31 @@ fn wrap_pi(a: f64) -> f64 {
     a - t * ((a + std::f64::consts::PI) / t).floor()
 }
 
+fn track_point(
+    s: &OceanState,
+    n: f64,
+    xte: f64,
+    p: &shipdyn::propulsion::PowerPoint,
+    fuel: f64,
+    cond: &Conditions,
+) -> TrackPoint {
+    TrackPoint {
+        t: s.t,
+        pos: LatLon::new(s.lat.to_degrees(), wrap_lon(s.lon.to_degrees())),
+        psi: s.psi,
+        u: s.u,
+        v: s.v,
+        r: s.r,
+        delta: s.delta,
+        n,
+        xte,
+        brake_power: p.brake_power,
+        fuel_rate: p.fuel_rate,
+        fuel,
+        conditions: *cond,
+    }
+}
+
 /// Sails `path` from its start at the settings' propeller speed, starting on the first leg's
 /// course at `initial_speed` \[m/s\], until the ship passes the end of the path.
 pub fn simulate_voyage(
@@ -301,6 +357,7 @@ pub fn simulate_voyage(
     let (k1, cond) = rates(ship, field, t0, &s, &zero, 0.0, s.delta, n)?;
     let mut k1 = k1;
     let mut p_prev = power_at(&s, &cond)?;
+    let mut cond_prev = cond;
     out.max_hs = cond.wave_height;
     let mut energy = 0.0;
     let max_steps = (max_duration / dt).ceil() as usize;
@@ -318,11 +375,8 @@ pub fn simulate_voyage(
             )));
         }
         if record_every > 0 && out.steps.is_multiple_of(record_every) {
-            out.track.push((
-                s.t,
-                LatLon::new(s.lat.to_degrees(), wrap_lon(s.lon.to_degrees())),
-                s.psi,
-            ));
+            out.track
+                .push(track_point(&s, n, xte, &p_prev, out.fuel, &cond_prev));
         }
         let cmd = autopilot.order(xte, wrap_pi(s.psi - course), s.r);
         let d_half = move_toward(s.delta, cmd, rate * 0.5 * dt);
@@ -358,6 +412,9 @@ pub fn simulate_voyage(
         let (k, cond) = rates(ship, field, t0, &s, &zero, 0.0, s.delta, n)?;
         k1 = k;
         let p = power_at(&s, &cond)?;
+        if record_every > 0 {
+            cond_prev = cond;
+        }
         out.max_hs = out.max_hs.max(cond.wave_height);
         let (x, c, over) = tracker.locate(path, s.lat.to_degrees(), s.lon.to_degrees());
         (xte, course) = (x, c);
@@ -381,6 +438,9 @@ pub fn simulate_voyage(
             out.duration = s.t - dt + h;
             out.arrival_xte = xte.abs();
             out.mean_brake_power = energy / out.duration;
+            if record_every > 0 {
+                out.track.push(track_point(&s, n, xte, &p, out.fuel, &cond));
+            }
             return Ok(out);
         }
         out.fuel += 0.5 * dt * (p_prev.fuel_rate + p.fuel_rate);

@@ -24,4 +24,4 @@ pub mod time;
 
 pub use error::{Error, Extent, Result};
 pub use field::{Grid, Layer, LocalWeather, Sample, WeatherField};
-pub use read::{read_weather, Variables};
+pub use read::{read_variables, read_weather, FileVariable, Variables};

@@ -344,3 +344,68 @@ mod tests {
         assert!(e.contains("waves variable WVDIR"), "{e}");
     }
 }
+
+/// One variable of a file, stacked in time as the readers see it (before any layer is made):
+/// for cross-checks with other readers (xarray, eccodes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileVariable {
+    /// Name in the file (GRIB2 short name, NetCDF variable name).
+    pub name: String,
+    /// Its grid.
+    pub grid: Grid,
+    /// Valid times \[s since 1970\], increasing.
+    pub times: Vec<f64>,
+    /// Values, index `(k * nlat + j) * nlon + i` (south to north, west to east); NaN missing.
+    pub values: Vec<f32>,
+}
+
+/// Every variable of one GRIB2 or CF NetCDF file, in file order, each stacked by valid time
+/// (the same snapshots [`read_weather`] builds its layers from: for GRIB2 the 10 m level of
+/// the winds, the newest forecast where two share a valid time).
+pub fn read_variables(path: &Path) -> Result<Vec<FileVariable>> {
+    let snaps = if is_grib(path) {
+        grib_snapshots(path)?
+    } else {
+        crate::netcdf::netcdf_snapshots(path)?
+    };
+    let mut names: Vec<&str> = Vec::new();
+    for s in &snaps {
+        if !names.contains(&s.name.as_str()) {
+            names.push(&s.name);
+        }
+    }
+    let mut out = Vec::with_capacity(names.len());
+    for name in names {
+        if let Some((grid, times, values, _)) = stack(&snaps, name)? {
+            out.push(FileVariable {
+                name: name.to_string(),
+                grid,
+                times,
+                values,
+            });
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod variable_tests {
+    use super::*;
+
+    #[test]
+    fn file_variables_of_the_gfs_sample_match_eccodes() {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../tests/data/weather/gfs_2p5deg_20110110T12Z_f120_10m_wind_prmsl.grib2");
+        let vars = read_variables(&p).unwrap();
+        let names: Vec<&str> = vars.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(names, ["UGRD", "VGRD", "PRMSL"]);
+        // 45 N 160 W: row 54 from the south, column 80 of 144 (issue 14 reference values).
+        let at = |v: &FileVariable| f64::from(v.values[54 * v.grid.nlon() + 80]);
+        for (v, want) in vars.iter().zip([-9.15, -12.26, 98168.59]) {
+            assert_eq!(v.times.len(), 1);
+            assert_eq!((v.grid.lat(54), v.grid.lon(80)), (45.0, -160.0));
+            assert!(((at(v) - want) / want).abs() < 1e-4, "{} {}", v.name, at(v));
+        }
+        assert!(read_variables(Path::new("no/such.nc")).is_err());
+    }
+}

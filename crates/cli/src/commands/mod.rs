@@ -4,5 +4,7 @@ pub mod evaluate;
 pub mod identify;
 pub mod maneuver;
 pub mod optimize;
+pub mod route;
 pub mod trials;
+pub mod weather;
 pub mod wop;
