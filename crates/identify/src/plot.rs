@@ -24,7 +24,7 @@ fn stroke(color: Color, dashed: bool) -> Stroke {
     }
 }
 
-/// The track chart: antenna positions, east [m] right, north [m] up.
+/// The track chart: antenna positions, east (m) right, north (m) up.
 pub fn track_chart(trial: &Trial, models: &[Series]) -> Canvas {
     let measured = finite(trial.y.iter().copied().zip(trial.x.iter().copied()));
     let mut all = measured.clone();
@@ -48,7 +48,7 @@ pub fn track_chart(trial: &Trial, models: &[Series]) -> Canvas {
     chart.finish()
 }
 
-/// The heading chart: heading [deg] (unwrapped) over time [s].
+/// The heading chart: heading (deg, unwrapped) over time (s).
 pub fn heading_chart(trial: &Trial, models: &[Series]) -> Canvas {
     let deg =
         |t: &[f64], psi: &[f64]| finite(t.iter().copied().zip(psi.iter().map(|v| v.to_degrees())));
