@@ -65,7 +65,7 @@ def test_input_errors_carry_the_cli_message(cli, tmp_path):
     assert str(e.value) == message
     assert "sensors.position_sigma_m = -2" in message
     raw = tomllib.loads(SCENARIO.read_text())
-    raw["free"][0]["name"] = "hull.n_rr"
+    raw["free"][0]["name"] = "hull.nr"
     with pytest.raises(shiproute.InputError, match=r"<dict>: invalid free\[0\]\.name .*did you mean `hull.n_r`"):
         shiproute.identify(raw)
     with pytest.raises(shiproute.InputError, match="invalid threads = 0"):
