@@ -21,8 +21,8 @@ else:  # a test dependency for Python < 3.11 (pyproject [test] extra, python/ci.
 SCENARIO = Path(__file__).resolve().parents[2] / "scenarios" / "kvlcc2_identify.toml"
 
 
-def without_files(report: dict) -> dict:
-    return {k: v for k, v in report.items() if k != "files"}
+def without_files(report: dict, also=()) -> dict:
+    return {k: v for k, v in report.items() if k != "files" and k not in also}
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +47,8 @@ def test_matches_the_cli_and_the_truth(cli, report, tmp_path):
 def test_dict_threads_and_output(report, tmp_path):
     raw = tomllib.loads(SCENARIO.read_text())
     two = shiproute.identify(raw, threads=2, output=tmp_path / "py")
-    assert without_files(two) == without_files(report)
+    assert two["scenario"] == "<dict>"
+    assert without_files(two, ["scenario"]) == without_files(report, ["scenario"])
     written = json.loads((tmp_path / "py" / "report.json").read_text())
     assert written == two
     assert (tmp_path / "py" / "kvlcc2-identified.toml").is_file()

@@ -357,3 +357,53 @@ fn bad_trial_files_exit_2_naming_file_row_and_column() {
     );
     assert!(!out.join("report.json").exists());
 }
+
+#[test]
+fn indices_scenario_runs_from_the_cli() {
+    let dir = tempfile::tempdir().unwrap();
+    let sc = repo().join("scenarios/kvlcc2_marin_indices.toml");
+    let out = dir.path().join("m");
+    let v = json(&[
+        "identify",
+        sc.to_str().unwrap(),
+        "--json",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    let held: Vec<&serde_json::Value> = v["targets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|t| t["role"] == "predict")
+        .collect();
+    assert_eq!(held.len(), 2);
+    assert_eq!(held[0]["measured"][1], 22.0);
+    assert!(out.join("kvlcc2-identified.toml").is_file());
+    let o = shiproute(&[
+        "identify",
+        sc.to_str().unwrap(),
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success() && text.contains("zigzag10_port"),
+        "{text}"
+    );
+    // Trials and targets together are refused, naming the field.
+    let both = dir.path().join("both.toml");
+    let mut t = std::fs::read_to_string(&sc).unwrap();
+    t.push_str(
+        "\n[[trials]]\nfile = \"x.csv\"\nkind = \"turn\"\nrudder_deg = 35.0\nrole = \"fit\"\n",
+    );
+    std::fs::write(&both, t).unwrap();
+    exit2(
+        &[
+            "identify",
+            both.to_str().unwrap(),
+            "--output",
+            out.to_str().unwrap(),
+        ],
+        &["both.toml:", "targets", "not both"],
+    );
+}

@@ -134,8 +134,16 @@ pub struct IndexFit {
     pub correlation: Vec<f64>,
     /// Cost of the start, final.
     pub cost_start: f64,
+    /// Cost after the global stage.
+    pub cost_global: f64,
     /// Final cost.
     pub cost: f64,
+    /// Model evaluations (each simulates every target).
+    pub evaluations: usize,
+    /// Levenberg–Marquardt iterations.
+    pub lm_iterations: usize,
+    /// Eigenvalues of the correlation-scaled information matrix.
+    pub eigenvalues: Vec<f64>,
     /// Variance factor.
     pub variance_factor: f64,
     /// Warnings.
@@ -234,6 +242,8 @@ pub fn identify_indices(
         ));
     }
     let mut coef = x0.clone();
+    let mut cost_global = cost_start;
+    let mut evaluations = 1;
     if settings.global_evals > 0 {
         let to_coef =
             |w: &[f64]| -> Vec<f64> { (0..p).map(|j| lower[j] + w[j] * range[j]).collect() };
@@ -253,9 +263,11 @@ pub fn identify_indices(
         let unit = optim::Bounds::uniform(p, 0.0, 1.0)?;
         let f = |w: &[f64]| cost(&to_coef(w));
         let ms = optim::multi_start(&hj, &f, &starts, Some(&unit))?;
+        evaluations += ms.runs.iter().map(|r| r.evaluations).sum::<usize>();
         let best = ms.best();
         if best.f < cost_start {
             coef = to_coef(&best.x);
+            cost_global = best.f;
         }
     }
     let steps: Vec<f64> = range.iter().map(|r| 1e-4 * r).collect();
@@ -301,6 +313,7 @@ pub fn identify_indices(
         settings.lm_iterations,
     );
     let jac = jacobian(&lm.theta);
+    evaluations += 1 + lm.evaluations + 2 * p;
     let (a, _) = normal(&jac, &lm.r);
     let s2 = lm.cost / (total.saturating_sub(p).max(1)) as f64;
     let u = uncertainty(
@@ -316,7 +329,11 @@ pub fn identify_indices(
         coefficients: u.coefficients,
         correlation: u.correlation,
         cost_start,
+        cost_global,
         cost: lm.cost,
+        evaluations,
+        lm_iterations: lm.iterations,
+        eigenvalues: u.eigenvalues,
         variance_factor: s2,
         warnings: u.warnings,
     })

@@ -39,6 +39,7 @@ use shipdyn::Ship;
 
 use crate::error::{Error, Result};
 use crate::fit::{identify, Fit, Free, Settings};
+use crate::indices::{identify_indices, IndexSigma, Target};
 use crate::model;
 use crate::synth::{generate, write_trials, Manoeuvre};
 use crate::trial::{Kind, Sensors, Trial};
@@ -57,8 +58,15 @@ pub struct ScenarioFile {
     pub synthetic: Option<SyntheticBlock>,
     /// Free coefficients.
     pub free: Vec<FreeBlock>,
-    /// Trials.
+    /// Trials (time series): give these or `targets`.
+    #[serde(default)]
     pub trials: Vec<TrialBlock>,
+    /// Indices-only targets (published advance, transfer, tactical diameter, overshoots).
+    #[serde(default)]
+    pub targets: Vec<TargetBlock>,
+    /// Scatter of the target indices.
+    #[serde(default)]
+    pub target_sigma: TargetSigmaBlock,
     /// Fit settings.
     #[serde(default)]
     pub settings: SettingsBlock,
@@ -157,6 +165,49 @@ pub struct TrialBlock {
     pub duration_s: Option<f64>,
 }
 
+/// `[[targets]]`: one standard manoeuvre's published indices.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs, non_snake_case)]
+pub struct TargetBlock {
+    /// Label in the report.
+    pub name: String,
+    /// "turn" or "zigzag".
+    pub kind: String,
+    /// Rudder angle \[deg\] (turn: negative = port).
+    pub rudder_deg: f64,
+    /// Zigzag check angle \[deg\] (default = rudder).
+    pub check_deg: Option<f64>,
+    /// Zigzag first to starboard (default true).
+    pub first_starboard: Option<bool>,
+    pub advance_L: Option<f64>,
+    pub transfer_L: Option<f64>,
+    pub tactical_diameter_L: Option<f64>,
+    /// Zigzag first and second overshoot \[deg\].
+    pub overshoots_deg: Option<Vec<f64>>,
+    /// "fit" or "predict".
+    pub role: String,
+}
+
+/// `[target_sigma]`: assumed scatter of the targets (defaults 0.05 L, 1°).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+#[allow(missing_docs, non_snake_case)]
+pub struct TargetSigmaBlock {
+    pub length_L: f64,
+    pub overshoot_deg: f64,
+}
+
+impl Default for TargetSigmaBlock {
+    fn default() -> Self {
+        let s = IndexSigma::default();
+        TargetSigmaBlock {
+            length_L: s.length_l,
+            overshoot_deg: s.overshoot.to_degrees(),
+        }
+    }
+}
+
 /// `[settings]`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -253,6 +304,24 @@ pub struct TrialReport {
     pub identified: PredictionReport,
 }
 
+/// One indices target in the report: its quantities as published and as simulated.
+#[derive(Debug, Clone, Serialize)]
+pub struct TargetReport {
+    /// Name.
+    pub name: String,
+    /// "fit" or "predict".
+    pub role: String,
+    /// The quantities (`advance_L`, `transfer_L`, `tactical_diameter_L` or
+    /// `first_overshoot_deg`, `second_overshoot_deg`).
+    pub quantities: Vec<String>,
+    /// Published values.
+    pub measured: Vec<f64>,
+    /// The starting model's (null: the manoeuvre failed).
+    pub start: Option<Vec<f64>>,
+    /// The identified model's.
+    pub identified: Option<Vec<f64>>,
+}
+
 /// `report.json`.
 #[derive(Debug, Clone, Serialize)]
 pub struct Report {
@@ -282,6 +351,8 @@ pub struct Report {
     pub warnings: Vec<String>,
     /// Every trial, fitted and held out.
     pub trials: Vec<TrialReport>,
+    /// Every indices target, fitted and held out (indices-only scenarios).
+    pub targets: Vec<TargetReport>,
     /// Written files.
     pub files: Vec<String>,
 }
@@ -306,6 +377,10 @@ pub struct Scenario {
     pub settings: Settings,
     /// Files written while loading (synthetic trials).
     pub files: Vec<PathBuf>,
+    /// Indices targets (name, fitted?, target).
+    pub targets: Vec<(String, bool, Target)>,
+    /// Their scatter.
+    pub target_sigma: IndexSigma,
 }
 
 /// Built-in ships with MMG coefficients that can start an identification (name, TOML text).
@@ -472,8 +547,122 @@ fn check_file(f: &ScenarioFile) -> std::result::Result<(), FieldError> {
             ));
         }
     }
-    if f.trials.is_empty() {
-        return Err(FieldError::new("trials", "[]", "name at least one trial"));
+    match (f.trials.is_empty(), f.targets.is_empty()) {
+        (true, true) => {
+            return Err(FieldError::new(
+                "trials",
+                "[]",
+                "name at least one trial ([[trials]], time series) or indices target ([[targets]])",
+            ))
+        }
+        (false, false) => {
+            return Err(FieldError::new(
+                "targets",
+                format!("[{} targets]", f.targets.len()),
+                "give trials or indices targets, not both",
+            ))
+        }
+        _ => {}
+    }
+    if f.synthetic.is_some() && !f.targets.is_empty() {
+        return Err(FieldError::new(
+            "synthetic",
+            "[synthetic]",
+            "synthetic trials are generated for [[trials]]; an indices scenario has none",
+        ));
+    }
+    in_range(
+        "target_sigma.length_L",
+        f.target_sigma.length_L,
+        1e-4,
+        10.0,
+        "L",
+    )?;
+    in_range(
+        "target_sigma.overshoot_deg",
+        f.target_sigma.overshoot_deg,
+        1e-3,
+        30.0,
+        "deg",
+    )?;
+    for (i, t) in f.targets.iter().enumerate() {
+        let key = |k: &str| format!("targets[{i}].{k}");
+        front::safe_name(&key("name"), &t.name)?;
+        if f.targets[..i].iter().any(|o| o.name == t.name) {
+            return Err(FieldError::new(
+                key("name"),
+                front::source::quoted(&t.name),
+                "named twice",
+            ));
+        }
+        const ROLES: [&str; 2] = ["fit", "predict"];
+        if !ROLES.contains(&t.role.as_str()) {
+            return Err(FieldError::new(
+                key("role"),
+                front::source::quoted(&t.role),
+                "expected fit or predict (held out)",
+            )
+            .with_candidates(&ROLES));
+        }
+        in_range(&key("rudder_deg"), t.rudder_deg, -45.0, 45.0, "deg")?;
+        if t.rudder_deg.abs() < 1.0 {
+            return Err(FieldError::new(
+                key("rudder_deg"),
+                front::source::short_number(t.rudder_deg),
+                "expected |rudder_deg| >= 1 deg for a standard manoeuvre",
+            ));
+        }
+        let need = |k: &str, v: Option<f64>, lo: f64, hi: f64, unit: &str| {
+            let v = v.ok_or_else(|| {
+                FieldError::new(key(k), "missing", format!("needed for a {}", t.kind))
+            })?;
+            in_range(&key(k), v, lo, hi, unit)
+        };
+        match t.kind.as_str() {
+            "turn" => {
+                need("advance_L", t.advance_L, 0.1, 20.0, "L")?;
+                need("transfer_L", t.transfer_L, 0.01, 20.0, "L")?;
+                need("tactical_diameter_L", t.tactical_diameter_L, 0.1, 20.0, "L")?;
+            }
+            "zigzag" => {
+                if let Some(c) = t.check_deg {
+                    in_range(&key("check_deg"), c.abs(), 1.0, 90.0, "deg")?;
+                }
+                let o = t.overshoots_deg.as_deref().unwrap_or(&[]);
+                if o.len() != 2 {
+                    return Err(FieldError::new(
+                        key("overshoots_deg"),
+                        format!("{o:?}"),
+                        "expected [first, second] overshoot in degrees",
+                    ));
+                }
+                for (j, v) in o.iter().enumerate() {
+                    in_range(
+                        &format!("{}[{j}]", key("overshoots_deg")),
+                        *v,
+                        0.0,
+                        90.0,
+                        "deg",
+                    )?;
+                }
+            }
+            k => {
+                const KINDS: [&str; 2] = ["turn", "zigzag"];
+                return Err(FieldError::new(
+                    key("kind"),
+                    front::source::quoted(k),
+                    "expected turn or zigzag",
+                )
+                .with_candidates(&KINDS));
+            }
+        }
+    }
+    if !f.targets.is_empty() && !f.targets.iter().any(|t| t.role == "fit") {
+        return Err(FieldError::new(
+            "targets",
+            "(no role = \"fit\")",
+            "name at least one target to fit",
+        ));
     }
     for (i, t) in f.trials.iter().enumerate() {
         let key = |k: &str| format!("trials[{i}].{k}");
@@ -541,7 +730,7 @@ fn check_file(f: &ScenarioFile) -> std::result::Result<(), FieldError> {
             }
         }
     }
-    if !f.trials.iter().any(|t| t.role == "fit") {
+    if !f.trials.is_empty() && !f.trials.iter().any(|t| t.role == "fit") {
         return Err(FieldError::new(
             "trials",
             "(no role = \"fit\")",
@@ -709,6 +898,29 @@ impl Scenario {
                 held_out.push(tr);
             }
         }
+        let targets = f
+            .targets
+            .iter()
+            .map(|t| {
+                let target = if t.kind == "turn" {
+                    Target::Turn {
+                        rudder: t.rudder_deg.to_radians(),
+                        advance_l: t.advance_L.unwrap_or(f64::NAN),
+                        transfer_l: t.transfer_L.unwrap_or(f64::NAN),
+                        tactical_diameter_l: t.tactical_diameter_L.unwrap_or(f64::NAN),
+                    }
+                } else {
+                    let o = t.overshoots_deg.as_deref().unwrap_or(&[f64::NAN, f64::NAN]);
+                    Target::Zigzag {
+                        rudder: t.rudder_deg.abs().to_radians(),
+                        check: t.check_deg.unwrap_or(t.rudder_deg).abs().to_radians(),
+                        first_starboard: t.first_starboard.unwrap_or(true),
+                        overshoots: [o[0].to_radians(), o[1].to_radians()],
+                    }
+                };
+                (t.name.clone(), t.role == "fit", target)
+            })
+            .collect();
         let st = &f.settings;
         Ok(Scenario {
             origin,
@@ -729,11 +941,19 @@ impl Scenario {
                 ..Settings::default()
             },
             files,
+            targets,
+            target_sigma: IndexSigma {
+                length_l: f.target_sigma.length_L,
+                overshoot: f.target_sigma.overshoot_deg.to_radians(),
+            },
         })
     }
 
     /// Identifies, validates on every trial, and builds the report.
     pub fn run(&self) -> Result<(Fit, Report)> {
+        if !self.targets.is_empty() {
+            return self.run_indices();
+        }
         let fit = identify(&self.start, &self.fitted, &self.sensors, &self.settings)?;
         let pr = |s: &Ship, t: &Trial| {
             let p = predict(
@@ -795,7 +1015,106 @@ impl Scenario {
             lm_iterations: fit.lm_iterations,
             warnings: fit.warnings.clone(),
             trials,
+            targets: Vec::new(),
             files: self.files.iter().map(|p| p.display().to_string()).collect(),
+        };
+        Ok((fit, report))
+    }
+
+    /// The indices-only identification (`[[targets]]`), as a [`Fit`] (no initial states) and
+    /// its report.
+    fn run_indices(&self) -> Result<(Fit, Report)> {
+        let fit_t: Vec<Target> = self.targets.iter().filter(|t| t.1).map(|t| t.2).collect();
+        let r = identify_indices(&self.start, &fit_t, &self.target_sigma, &self.settings)?;
+        let values = |t: &Target| -> (Vec<String>, Vec<f64>) {
+            match *t {
+                Target::Turn {
+                    advance_l,
+                    transfer_l,
+                    tactical_diameter_l,
+                    ..
+                } => (
+                    vec![
+                        "advance_L".into(),
+                        "transfer_L".into(),
+                        "tactical_diameter_L".into(),
+                    ],
+                    vec![advance_l, transfer_l, tactical_diameter_l],
+                ),
+                Target::Zigzag { overshoots, .. } => (
+                    vec!["first_overshoot_deg".into(), "second_overshoot_deg".into()],
+                    overshoots.iter().map(|v| v.to_degrees()).collect(),
+                ),
+            }
+        };
+        let sim = |s: &Ship, t: &Target| -> Option<Vec<f64>> {
+            let v = t.simulate(s, self.settings.dt)?;
+            Some(match t {
+                Target::Turn { .. } => v,
+                Target::Zigzag { .. } => v.iter().map(|x| x.to_degrees()).collect(),
+            })
+        };
+        let targets = self
+            .targets
+            .iter()
+            .map(|(name, fit, t)| {
+                let (quantities, measured) = values(t);
+                TargetReport {
+                    name: name.clone(),
+                    role: if *fit { "fit" } else { "predict" }.into(),
+                    quantities,
+                    measured,
+                    start: sim(&self.start, t),
+                    identified: sim(&r.ship, t),
+                }
+            })
+            .collect();
+        let p = r.coefficients.len();
+        let fit = Fit {
+            ship: r.ship,
+            coefficients: r.coefficients,
+            correlation: r.correlation,
+            cost_start: r.cost_start,
+            cost_global: r.cost_global,
+            cost: r.cost,
+            observations: fit_t.iter().map(Target::len).sum(),
+            variance_factor: r.variance_factor,
+            eigenvalues: r.eigenvalues,
+            initial: Vec::new(),
+            evaluations: r.evaluations,
+            lm_iterations: r.lm_iterations,
+            warnings: r.warnings,
+        };
+        let report = Report {
+            scenario: self.origin.clone(),
+            start_ship: self.start.name.clone(),
+            coefficients: fit
+                .coefficients
+                .iter()
+                .map(|c| CoefficientReport {
+                    name: c.name.clone(),
+                    truth: None,
+                    start: c.start,
+                    estimate: c.estimate,
+                    std_error: c.std_error,
+                    identifiable: c.identifiable,
+                    reason: c.reason.clone(),
+                })
+                .collect(),
+            correlation: (0..p)
+                .map(|i| fit.correlation[i * p..(i + 1) * p].to_vec())
+                .collect(),
+            cost_start: fit.cost_start,
+            cost_global: fit.cost_global,
+            cost: fit.cost,
+            observations: fit.observations,
+            variance_factor: fit.variance_factor,
+            evaluations: fit.evaluations,
+            lm_iterations: fit.lm_iterations,
+            warnings: fit.warnings.clone(),
+            trials: Vec::new(),
+            targets,
+            files: Vec::new(),
         };
         Ok((fit, report))
     }
@@ -807,8 +1126,8 @@ impl Scenario {
         let mut head = format!(
             "# Identified by `identify` from scenario {}\n# fitted trials: {}\n# held out: {}\n# cost {:.1} over {} observations (start {:.1}), variance factor s2 = {:.3}\n",
             self.origin,
-            self.fitted.iter().map(|t| t.origin.as_str()).collect::<Vec<_>>().join(", "),
-            self.held_out.iter().map(|t| t.origin.as_str()).collect::<Vec<_>>().join(", "),
+            self.fitted.iter().map(|t| t.origin.as_str()).chain(self.targets.iter().filter(|t| t.1).map(|t| t.0.as_str())).collect::<Vec<_>>().join(", "),
+            self.held_out.iter().map(|t| t.origin.as_str()).chain(self.targets.iter().filter(|t| !t.1).map(|t| t.0.as_str())).collect::<Vec<_>>().join(", "),
             fit.cost,
             fit.observations,
             fit.cost_start,

@@ -195,8 +195,13 @@ fn bad_scenarios_are_located() {
     let e = run_scenario(&p, dir.path()).unwrap_err();
     assert!(
         e.is_input()
-            && e.to_string()
-                .contains("s.toml:97:1: settings.lm_iters: unknown field"),
+            && e.to_string().contains(&format!(
+                "s.toml:{}:1: settings.lm_iters: unknown field",
+                text.lines()
+                    .position(|l| l.starts_with("lm_iterations"))
+                    .unwrap()
+                    + 1
+            )),
         "{e}"
     );
     // Real (non-synthetic) trials: a missing file is named.
@@ -212,4 +217,52 @@ fn bad_scenarios_are_located() {
                 .contains("invalid trials[0].file = \"turn35_stbd.csv\": no such file"),
         "{e}"
     );
+}
+
+/// The indices-only scenario (MARIN's KVLCC2): the same identification as tests/marin.rs,
+/// run from its TOML, its held-out 10/10 zigzags in the report.
+#[test]
+fn marin_indices_scenario() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../scenarios/kvlcc2_marin_indices.toml");
+    let r = run_scenario(&p, dir.path()).unwrap();
+    assert!(r.trials.is_empty());
+    assert_eq!(r.targets.len(), 6);
+    assert!(r.cost < 0.5 * r.cost_start);
+    let nv = r
+        .coefficients
+        .iter()
+        .find(|c| c.name == "hull.n_v")
+        .unwrap();
+    assert!(nv.identifiable, "{:?}", r.warnings);
+    assert!(r.coefficients.iter().any(|c| !c.identifiable));
+    let held: Vec<_> = r.targets.iter().filter(|t| t.role == "predict").collect();
+    let mut err_start = 0.0;
+    let mut err_fit = 0.0;
+    for t in &held {
+        let (s, f) = (t.start.as_ref().unwrap(), t.identified.as_ref().unwrap());
+        eprintln!(
+            "{}: MARIN {:.1?}, start {:.1?}, identified {:.1?}",
+            t.name, t.measured, s, f
+        );
+        for j in 0..2 {
+            err_start += (s[j] - t.measured[j]).abs();
+            err_fit += (f[j] - t.measured[j]).abs();
+        }
+    }
+    // As in tests/marin.rs: stbd 5.6/21.0, port 8.9/11.4 (MARIN 8.1/22.0, 9.3/15.2).
+    let f0 = held[0].identified.as_ref().unwrap();
+    let f1 = held[1].identified.as_ref().unwrap();
+    for (a, b) in [(f0[0], 5.6), (f0[1], 21.0), (f1[0], 8.9), (f1[1], 11.4)] {
+        assert!((a - b).abs() < 0.06, "{a} vs {b}");
+    }
+    assert!(err_fit < err_start);
+    let text = std::fs::read_to_string(dir.path().join("kvlcc2-identified.toml")).unwrap();
+    assert!(text.contains("# fitted trials: turn35_stbd, turn35_port, zigzag20_stbd"));
+    assert!(text.contains("NOT identifiable"));
+    shipdyn::ShipFile::from_toml(&text, "identified")
+        .unwrap()
+        .build("full")
+        .unwrap();
 }

@@ -14,7 +14,7 @@ use crate::Failure;
 #[derive(Debug, clap::Args)]
 #[command(
     about = "Identify a ship's coefficients from its trials (output-error fit, standard errors, held-out validation)",
-    after_help = "Examples:\n  shiproute identify scenarios/kvlcc2_identify.toml\n  shiproute identify scenarios/kvlcc2_identify.toml --json --output out/ident --threads 2\n\nWrites into the output folder (default out/<scenario file stem>): report.json,\n<ship>-identified.toml (accepted by every --ship), plots/<trial>_track.png and\n_heading.png (and .svg), mcap/<trial>.mcap (measured and simulated tracks, Foxglove) and,\nfor a synthetic scenario, trials/<trial>.csv."
+    after_help = "Examples:\n  shiproute identify scenarios/kvlcc2_identify.toml\n  shiproute identify scenarios/kvlcc2_identify.toml --json --output out/ident --threads 2\n  shiproute identify scenarios/kvlcc2_marin_indices.toml   (indices only: MARIN's KVLCC2 tests)\n\nWrites into the output folder (default out/<scenario file stem>): report.json,\n<ship>-identified.toml (accepted by every --ship), plots/<trial>_track.png and\n_heading.png (and .svg), mcap/<trial>.mcap (measured and simulated tracks, Foxglove) and,\nfor a synthetic scenario, trials/<trial>.csv."
 )]
 pub struct IdentifyArgs {
     /// Identification scenario (TOML, e.g. scenarios/kvlcc2_identify.toml).
@@ -122,8 +122,16 @@ fn print_report(r: &Report) {
     }
     let fmt_idx = |i: &identify::scenario::IndicesReport| {
         let mut parts = Vec::new();
-        if let (Some(a), Some(t), Some(d)) = (i.advance_m, i.transfer_m, i.tactical_diameter_m) {
-            parts.push(format!("AD {a:.0} TR {t:.0} TD {d:.0} m"));
+        let lengths: Vec<String> = [
+            ("AD", i.advance_m),
+            ("TR", i.transfer_m),
+            ("TD", i.tactical_diameter_m),
+        ]
+        .iter()
+        .filter_map(|(k, v)| v.map(|v| format!("{k} {v:.0}")))
+        .collect();
+        if !lengths.is_empty() {
+            parts.push(format!("{} m", lengths.join(" ")));
         }
         if !i.overshoots_deg.is_empty() {
             let o: Vec<String> = i.overshoots_deg.iter().map(|v| format!("{v:.2}")).collect();
@@ -131,6 +139,46 @@ fn print_report(r: &Report) {
         }
         parts.join(", ")
     };
+    if !r.targets.is_empty() {
+        let list = |v: Option<&Vec<f64>>| {
+            v.map_or("failed".into(), |v| {
+                v.iter()
+                    .map(|x| format!("{x:.2}"))
+                    .collect::<Vec<_>>()
+                    .join(" / ")
+            })
+        };
+        let rows: Vec<Vec<String>> = r
+            .targets
+            .iter()
+            .map(|t| {
+                vec![
+                    t.name.clone(),
+                    t.role.clone(),
+                    t.quantities.join(" / "),
+                    list(Some(&t.measured)),
+                    list(t.start.as_ref()),
+                    list(t.identified.as_ref()),
+                ]
+            })
+            .collect();
+        print_grid(
+            &[
+                "target",
+                "role",
+                "indices",
+                "published",
+                "start",
+                "identified",
+            ],
+            &rows,
+            &[],
+        );
+    }
+    if r.trials.is_empty() {
+        crate::outln!("files: {}", r.files.join(", "));
+        return;
+    }
     let trows: Vec<Vec<String>> = r
         .trials
         .iter()
