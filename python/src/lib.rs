@@ -9,6 +9,7 @@ mod maneuver;
 mod optim;
 mod passage;
 mod recording;
+mod route;
 mod ship;
 mod simulation;
 mod wop;
@@ -29,5 +30,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     passage::register(m)?;
     identify::register(m)?;
     recording::register(m)?;
+    route::register(m)?;
     Ok(())
 }

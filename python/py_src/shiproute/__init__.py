@@ -16,6 +16,8 @@ Example::
     best = shiproute.optimize("scenarios/bosporus.toml", threads=4)
     print([(c["name"], c["optimizer"], c["cost"]) for c in best["cases"]])
     shiproute.write_mcap(turn, "out/turning.mcap")   # Foxglove recording
+    trip = shiproute.route("scenarios/transpacific.toml", quick=True)
+    print([(c["name"], c["saving_t"]) for c in trip["cases"]])
 
 All long calls release the GIL, so simulations in several threads run in
 parallel.
@@ -32,6 +34,8 @@ from ._core import (
     identify,
     mann_whitney_u,
     optimize,
+    read_weather,
+    route,
     simulate,
     turning_circle,
     turning_circles,
@@ -51,6 +55,8 @@ __all__ = [
     "identify",
     "mann_whitney_u",
     "optimize",
+    "read_weather",
+    "route",
     "simulate",
     "turning_circle",
     "turning_circles",

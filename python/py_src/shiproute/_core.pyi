@@ -335,3 +335,43 @@ def mann_whitney_u(
     mean_u, sd_u, tie_term, continuity, z, p_value}; with continuity=True
     u1 and p_value equal scipy.stats.mannwhitneyu(x, y,
     method="asymptotic")."""
+
+def route(
+    scenario: Union[str, "os.PathLike[str]", Mapping[str, Any]],
+    threads: Optional[int] = None,
+    mcap_dir: Optional[Union[str, "os.PathLike[str]"]] = None,
+    quick: bool = False,
+    base_dir: Optional[Union[str, "os.PathLike[str]"]] = None,
+) -> Dict[str, Any]:
+    """Run a weather-routing scenario (seed 001; ``shiproute route``): per
+    case (direction x departure) the great circle, the seed's Powell from it
+    and the optimised route (time-dependent DP lattice, Bezier fit, Powell).
+
+    ``scenario``: a path to a routing TOML (e.g. scenarios/transpacific.toml)
+    or a dict with the same schema (paths relative to ``base_dir``, default the
+    current directory). ``threads``: worker threads (default: all cores; the
+    result is bit-identical for any number). ``mcap_dir``: write one MCAP per
+    case there (CASE.mcap: the optimised voyage with the weather met, land and
+    routes). ``quick``: the scenario's quick budget (``--quick``). Runs without
+    the GIL.
+
+    Returns the keys of ``shiproute route --json``: ``{"scenario", "cases":
+    [{"name", "direction", "departure_utc", "great_circle", "seed_powell",
+    "optimized", "dp_fuel_t", "dp_offsets_nm", "dp_waypoints", "saving_t",
+    "saving_pct", "evaluations"}]}``, each route ``{"fuel_t" [t],
+    "distance_nm" [nm], "time_h" [h], "mean_bhp_kw" [kW], "max_hs_m" [m],
+    "max_xte_m" [m], "feasible", "offsets_nm" [nm], "waypoints" [[lat, lon]
+    deg]}``. Bad input raises InputError with the CLI's message.
+    """
+
+def read_weather(path: Union[str, "os.PathLike[str]"]) -> Dict[str, Any]:
+    """The variables of a GRIB2 or CF NetCDF file as the shiproute readers see
+    them (for cross-checks with xarray or eccodes).
+
+    Returns ``{"lat", "lon", "time", "variables"}``: ``lat`` (nlat,) [deg,
+    south to north], ``lon`` (nlon,) [deg, as the grid declares them], ``time``
+    (ntime,) [s since 1970-01-01 UTC] of the first variable, and
+    ``variables`` ``{name: {"lat", "lon", "time", "values"}}`` with ``values``
+    float64 of shape (ntime, nlat, nlon), NaN where missing. A file that cannot
+    be read raises InputError naming it.
+    """
