@@ -22,10 +22,11 @@ step() { printf '\n== %s (%ss)\n' "$1" "$SECONDS"; }
 step "fresh venv in $WORK/venv"
 "$PYTHON" -m venv "$WORK/venv"
 VPY="$WORK/venv/bin/python"
-# Everything the tests import (see pyproject's [test] extra): a test skipped for a missing module
-# fails the run below.
+# Everything the tests import (see pyproject's [test] and [distributed] extras): a test skipped
+# for a missing module fails the run below. dask + distributed: test_distributed.py runs a
+# LocalCluster of 2 worker processes (shiproute.distributed).
 "$VPY" -m pip install -q maturin numpy pytest scipy mcap mcap-protobuf-support \
-    'tomli; python_version < "3.11"'
+    'tomli; python_version < "3.11"' dask distributed
 
 step "maturin build --release"
 "$WORK/venv/bin/maturin" build --release -m python/Cargo.toml -o "$WORK/wheels"

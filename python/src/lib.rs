@@ -3,6 +3,7 @@
 //! ~20 lines of logic means a function is missing in the library.
 
 mod conv;
+mod envelope_sweep;
 mod errors;
 mod identify;
 mod maneuver;
@@ -29,6 +30,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     optim::register(m)?;
     passage::register(m)?;
     identify::register(m)?;
+    envelope_sweep::register(m)?;
     recording::register(m)?;
     route::register(m)?;
     Ok(())

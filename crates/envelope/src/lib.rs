@@ -1038,8 +1038,8 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-/// Writes `envelope.json`, `envelope.csv` and one polar SVG per (ship, passage, current)
-/// into `dir` (created if needed). Each file is written to a temporary name and renamed
+/// Writes `envelope.json`, `envelope.csv` and one polar plot per (ship, passage, current),
+/// `polar_SHIP_PASSAGE_cCURRENT.svg` and `.png`, into `dir` (created if needed). Each file is written to a temporary name and renamed
 /// (`recording::atomic`, whose temporaries a Ctrl-C handler removes), so none is left
 /// half-written. Returns the paths written.
 pub fn write_outputs(
@@ -1059,8 +1059,13 @@ pub fn write_outputs(
         ("envelope.json".to_string(), json.into_bytes()),
         ("envelope.csv".to_string(), csv(res).into_bytes()),
     ];
-    for (name, svg) in plot::polar_svgs(res, wind_max_kn) {
-        files.push((name, svg.into_bytes()));
+    for (stem, canvas) in plot::polar_charts(res, wind_max_kn) {
+        let png = canvas.to_png().map_err(|e| EnvelopeError::Io {
+            file: format!("{stem}.png"),
+            message: e.to_string(),
+        })?;
+        files.push((format!("{stem}.svg"), canvas.to_svg().into_bytes()));
+        files.push((format!("{stem}.png"), png));
     }
     let mut out = Vec::new();
     for (name, bytes) in files {

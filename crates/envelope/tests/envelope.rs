@@ -376,7 +376,12 @@ fn outputs_are_written_whole() {
         .collect();
     assert_eq!(
         names,
-        ["envelope.json", "envelope.csv", "polar_kvlcc2_N_c3.svg"]
+        [
+            "envelope.json",
+            "envelope.csv",
+            "polar_kvlcc2_N_c3.svg",
+            "polar_kvlcc2_N_c3.png"
+        ]
     );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&files[0]).unwrap()).unwrap();
@@ -390,9 +395,11 @@ fn outputs_are_written_whole() {
         assert_eq!(r.split(',').count(), header.len());
     }
     let svg = std::fs::read_to_string(&files[2]).unwrap();
-    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert!(svg.contains("<svg") && svg.trim_end().ends_with("</svg>"));
+    let png = std::fs::read(&files[3]).unwrap();
+    assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"));
     // No temporary file is left behind.
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 3);
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 4);
 }
 
 /// A TOML value (what the Python front end passes for a dict) gives the same envelope, its

@@ -18,12 +18,18 @@ Example::
     shiproute.write_mcap(turn, "out/turning.mcap")   # Foxglove recording
     trip = shiproute.route("scenarios/transpacific.toml", quick=True)
     print([(c["name"], c["saving_t"]) for c in trip["cases"]])
+    env = shiproute.envelope("scenarios/bosporus_envelope.toml", output="out/env")
+    print([(l["passage"], l["wind_from_deg"], l["limit_wind_kn"]) for l in env["lines"]])
+
+The same sweep on a Dask cluster: ``shiproute.distributed.envelope(scenario, client)``
+(``pip install shiproute[distributed]``).
 
 All long calls release the GIL, so simulations in several threads run in
 parallel.
 """
 
 from ._core import (
+    EnvelopeSweep,
     InputError,
     Passage,
     Ship,
@@ -32,6 +38,7 @@ from ._core import (
     __version__,
     built_in_ships,
     identify,
+    envelope,
     mann_whitney_u,
     optimize,
     read_weather,
@@ -45,6 +52,7 @@ from ._core import (
 )
 
 __all__ = [
+    "EnvelopeSweep",
     "InputError",
     "Passage",
     "Ship",
@@ -53,6 +61,7 @@ __all__ = [
     "__version__",
     "built_in_ships",
     "identify",
+    "envelope",
     "mann_whitney_u",
     "optimize",
     "read_weather",

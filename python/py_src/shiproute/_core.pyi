@@ -104,6 +104,64 @@ class Passage:
     def pilot_start(self) -> npt.NDArray[np.float64]:
         """The look-ahead helmsman's schedule [deg]."""
 
+class EnvelopeSweep:
+    """A loaded envelope (a TOML path, or a dict with the same schema, its paths relative
+    to ``base_dir``), run task by task: one task per line in bisection mode, one per grid
+    point in grid mode. ``run_task(k)`` runs one without the GIL; ``gather(outputs)``
+    assembles every task's output, in any order, into what ``envelope()`` returns, bit for
+    bit (``shiproute.distributed`` sends the tasks to Dask workers)."""
+
+    def __init__(
+        self,
+        scenario: Union[str, "os.PathLike[str]", Mapping[str, Any]],
+        base_dir: Optional[Union[str, "os.PathLike[str]"]] = None,
+        quick: bool = False,
+    ) -> None: ...
+    @property
+    def tasks(self) -> int:
+        """Number of tasks."""
+    @property
+    def name(self) -> str:
+        """The envelope's name."""
+    @property
+    def grid_points(self) -> int:
+        """Points a dense grid needs (lines x grid winds)."""
+    def run_task(self, k: int, threads: int = 1) -> Dict[str, Any]:
+        """Task ``k`` (0 <= k < tasks) on ``threads`` workers without the GIL:
+        ``{"task", "line", "points"}``."""
+    def gather(
+        self,
+        outputs: List[Dict[str, Any]],
+        output: Optional[Union[str, "os.PathLike[str]"]] = None,
+        mcap: bool = True,
+    ) -> Dict[str, Any]:
+        """The sweep (the dict of ``envelope.json``) from the outputs of every task; with
+        ``output``, the files ``shiproute envelope`` writes."""
+
+def envelope(
+    scenario: Union[str, "os.PathLike[str]", Mapping[str, Any]],
+    threads: Optional[int] = None,
+    output: Optional[Union[str, "os.PathLike[str]"]] = None,
+    base_dir: Optional[Union[str, "os.PathLike[str]"]] = None,
+    quick: bool = False,
+    mcap: bool = True,
+) -> Dict[str, Any]:
+    """Safe-transit envelope (``shiproute envelope``): for every (ship, passage, current,
+    wind direction) the largest wind that keeps the hull in the lane, every point one
+    optimisation, the boundary by bisection (or the dense grid).
+
+    ``scenario``: an envelope TOML path (e.g. ``scenarios/bosporus_envelope.toml``) or a
+    dict with the same schema (paths relative to ``base_dir``). ``threads``: workers
+    (default: all cores); the result does not depend on it. ``quick``: the quick budget.
+    ``output``: a folder for envelope.json, envelope.csv, the polar plots and (with
+    ``mcap``) the boundary MCAPs. Runs without the GIL. Returns the dict of envelope.json
+    (the CLI's ``--json``): name, mode, method, max_evals, rudder_max_deg [deg],
+    tolerance_kn [kn], wave_rule, lines (limit_wind_kn, first_out_wind_kn, monotone,
+    points), points (wind_kn, wave_hs_m [m], cost [m s], within_lane,
+    min_lane_margin_m [m], max_rudder_deg [deg], ..., rudder_schedule_deg), grid_points,
+    evaluated_points, objective_evaluations. A bad envelope raises InputError naming the
+    file, line, field and value."""
+
 def built_in_ships() -> List[str]:
     """Names of the built-in ships."""
 
