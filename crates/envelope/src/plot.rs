@@ -26,7 +26,8 @@ pub fn polar_charts(res: &EnvelopeResult, wind_max_kn: f64) -> Vec<(String, Canv
                 .iter()
                 .filter(|l| l.ship == ship && l.passage == passage && l.current_kn == cur)
                 .collect();
-            let title = format!("{ship} {passage}, current {cur} kn: limiting wind by direction");
+            // Short enough for the rose's width in the plot crate's font.
+            let title = format!("{ship} {passage}, current {cur} kn");
             let stem = format!(
                 "polar_{}_{}_c{}",
                 front::source::file_stem(&ship),
