@@ -9,7 +9,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use numpy::{IntoPyArray, PyArray1, PyReadonlyArray2};
+use numpy::{ndarray, IntoPyArray, PyArray1, PyArrayDyn, PyReadonlyArrayDyn};
 use passage::Scenario;
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -22,7 +22,7 @@ use crate::errors::{input_error, scenario_err, simulation_error};
 /// Passage(scenario, case, base_dir=None): scenario is a TOML path or a dict (paths relative
 /// to base_dir), case a case name (e.g. "N-ideal-35"). Attributes: orders (number of rudder
 /// orders, one per hold), rudder_max_deg, lattice_deg, hold_s. cost(x) [m s] of the orders x
-/// [deg]; cost_batch(X, threads=None) for a 2-D array, one schedule per row, in parallel
+/// [deg]; cost_batch(X, threads=None) for an array of schedules along its last axis, in parallel
 /// without the GIL; simulate(x) the result row and trajectory; pilot_start() the helmsman's
 /// schedule. A bad scenario, case or schedule raises InputError.
 #[pyclass(module = "shiproute._core", frozen)]
@@ -106,46 +106,63 @@ impl Passage {
         Ok(py.detach(|| sc.passage(case).cost(&x)))
     }
 
-    /// Costs [m s] of the rows of X [deg] (shape (m, orders)), evaluated in parallel on
+    /// Costs [m s] of the schedules along the last axis of X [deg] (shape (..., orders); the
+    /// result has the leading shape, a 0-d array for one schedule), evaluated in parallel on
     /// `threads` workers (default: all cores) without the GIL; the values do not depend on
     /// threads.
     #[pyo3(signature = (x, threads = None))]
     fn cost_batch<'py>(
         &self,
         py: Python<'py>,
-        x: PyReadonlyArray2<'py, f64>,
+        x: PyReadonlyArrayDyn<'py, f64>,
         threads: Option<usize>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         let a = x.as_array();
-        if a.ncols() != self.orders {
+        let shape = a.shape().to_vec();
+        if shape.last() != Some(&self.orders) {
             return Err(input_error(format!(
-                "X: expected shape (m, {}), got {:?}",
-                self.orders,
-                a.shape()
+                "X: expected shape (..., {}) with one schedule along the last axis, got {:?}",
+                self.orders, shape
             )));
         }
-        let rows: Vec<Vec<f64>> = a.rows().into_iter().map(|r| r.to_vec()).collect();
-        if let Some((i, j)) = rows
-            .iter()
-            .enumerate()
-            .find_map(|(i, r)| r.iter().position(|v| !v.is_finite()).map(|j| (i, j)))
-        {
-            return Err(input_error(format!("X[{i}, {j}] is not finite")));
+        let lead = &shape[..shape.len() - 1];
+        // Row-major copy: schedule i is flat[i * orders..(i + 1) * orders].
+        let flat: Vec<f64> = a.iter().copied().collect();
+        if let Some(p) = flat.iter().position(|v| !v.is_finite()) {
+            let mut idx = Vec::with_capacity(shape.len());
+            let mut rest = p;
+            for d in shape.iter().rev() {
+                idx.push(rest % d);
+                rest /= d;
+            }
+            idx.reverse();
+            let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+            return Err(input_error(format!("X[{}] is not finite", idx.join(", "))));
         }
         if threads == Some(0) {
             return Err(input_error("invalid threads = 0: expected at least 1"));
         }
         let sc = &self.sc;
         let case = &sc.cases[self.case];
+        let n = self.orders;
         let out = py.detach(|| {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads.unwrap_or(0))
                 .build()
                 .map_err(|e| format!("cannot start the worker threads: {e}"))?;
             let p = sc.passage(case);
-            Ok::<Vec<f64>, String>(pool.install(|| rows.par_iter().map(|r| p.cost(r)).collect()))
+            let costs: Vec<f64> = if n == 0 {
+                let m = lead.iter().product();
+                vec![p.cost(&[]); m]
+            } else {
+                pool.install(|| flat.par_chunks(n).map(|r| p.cost(r)).collect())
+            };
+            Ok::<Vec<f64>, String>(costs)
         });
-        Ok(out.map_err(simulation_error)?.into_pyarray(py))
+        let costs = out.map_err(simulation_error)?;
+        let arr = ndarray::ArrayD::from_shape_vec(ndarray::IxDyn(lead), costs)
+            .map_err(|e| simulation_error(format!("result shape: {e}")))?;
+        Ok(arr.into_pyarray(py))
     }
 
     /// The result row of `shiproute evaluate --json` for x [deg] (orders within the case

@@ -1,8 +1,8 @@
 """`shiproute.Passage`: the passage objective of one case as a Python callable.
 
 Its costs equal the ones `optimize` reports bit for bit (cost, cost_batch for 1 and 2
-threads, simulate), and scipy can drive it: Powell from the helmsman's schedule improves on it
-and its answer re-evaluates to the same cost.
+threads and any leading shape, simulate), and scipy can drive it: Powell from the helmsman's
+schedule improves on it and its answer re-evaluates to the same cost.
 """
 
 from __future__ import annotations
@@ -43,6 +43,24 @@ def test_costs_equal_the_optimize_rows(rows):
         assert s["trajectory"]["xte_m"].shape == s["trajectory"]["t_s"].shape
 
 
+def test_cost_batch_takes_any_leading_shape():
+    p = shiproute.Passage(SMALL, "N-ideal-20")
+    rng = np.random.default_rng(5)
+    X = rng.integers(-4, 5, size=(2, 3, 18)).astype(np.float64) * 5.0
+    c = p.cost_batch(X, threads=2)
+    assert c.shape == (2, 3) and c.dtype == np.float64
+    flat = p.cost_batch(X.reshape(6, 18), threads=1)
+    assert (c.reshape(6) == flat).all()
+    assert c[1, 2] == p.cost(X[1, 2])
+    # One schedule: a 0-d array; an empty batch keeps its leading shape.
+    one = p.cost_batch(X[0, 0])
+    assert one.shape == () and float(one) == p.cost(X[0, 0])
+    assert p.cost_batch(np.zeros((0, 4, 18))).shape == (0, 4)
+    # Non-contiguous views are read in their logical order.
+    T = np.ascontiguousarray(X.transpose(1, 0, 2)).transpose(1, 0, 2)
+    assert (p.cost_batch(T) == c).all()
+
+
 def test_scipy_powell_drives_the_objective():
     p = shiproute.Passage(SMALL, "N-ideal-20")
     x0 = p.pilot_start()
@@ -67,7 +85,13 @@ def test_bad_input_raises_input_error():
         p.cost([0.0, 5.0])
     with pytest.raises(shiproute.InputError, match="not finite"):
         p.cost([float("nan")] * 18)
-    with pytest.raises(shiproute.InputError, match=r"shape \(m, 18\)"):
+    with pytest.raises(shiproute.InputError, match=r"shape \(\.\.\., 18\)"):
         p.cost_batch(np.zeros((2, 3)))
+    with pytest.raises(shiproute.InputError, match=r"shape \(\.\.\., 18\)"):
+        p.cost_batch(np.zeros(()))
+    bad = np.zeros((2, 3, 18))
+    bad[1, 2, 5] = np.inf
+    with pytest.raises(shiproute.InputError, match=r"X\[1, 2, 5\] is not finite"):
+        p.cost_batch(bad)
     with pytest.raises(shiproute.InputError, match="schedule\\[0\\]"):
         p.simulate([90.0] + [0.0] * 17)

@@ -53,7 +53,20 @@ fn table_on_stdout_progress_on_stderr_quiet_silences_it() {
     assert!(r.status.success());
     let stdout = String::from_utf8_lossy(&r.stdout);
     assert!(
-        stdout.contains("cost_m_s") && stdout.contains("S-moderate"),
+        stdout.contains("|XTE| m") && stdout.contains("S-moderate") && stdout.contains("<= 1 %"),
+        "{stdout}"
+    );
+    // The tables (track, then search quality: winner, runs within 1 %, certificate,
+    // evaluations) fit 80 columns, whatever the case names.
+    for line in stdout.lines() {
+        assert!(
+            line.chars().count() <= 80,
+            "{} wide: {line}",
+            line.chars().count()
+        );
+    }
+    assert!(
+        stdout.contains("certi-") && stdout.contains("evals"),
         "{stdout}"
     );
     let stderr = String::from_utf8_lossy(&r.stderr);

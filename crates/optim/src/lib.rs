@@ -15,6 +15,8 @@
 //!   ±1, ±2 spacings: a local-optimality certificate) and the [`Portfolio`] that
 //!   runs multi-start Hooke–Jeeves, CMA-ES and iterated local search under one
 //!   evaluation budget and polishes the best point;
+//! * [`BeamSearch`] — stage-wise beam search with rollout completions for [`Sequential`]
+//!   problems (staged objectives with a base policy);
 //! * [`StagedCache`] — prefix-state caching for objectives whose variable `k`
 //!   acts from stage `k` on (costs bit-identical to the plain evaluation);
 //! * [`rng::Rng`] — the seeded generator behind every random choice.
@@ -42,6 +44,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod beam;
 mod bounds;
 mod cmaes;
 mod error;
@@ -57,6 +60,7 @@ pub mod rng;
 mod staged;
 pub mod test_functions;
 
+pub use beam::{BeamResult, BeamSearch, Sequential, Tail};
 pub use bounds::Bounds;
 pub use cmaes::{CmaEs, CmaResult};
 pub use error::Error;

@@ -1,9 +1,11 @@
 //! Global searches on a lattice: the lattice polish (a local-optimality certificate), iterated
-//! local search, and the [`Portfolio`] that runs multi-start Hooke–Jeeves, IPOP-CMA-ES and
-//! iterated local search under one evaluation budget and polishes the best point.
+//! local search, and the [`Portfolio`] that runs beam searches (staged problems), multi-start
+//! Hooke–Jeeves, IPOP-CMA-ES and iterated local search under one evaluation budget and polishes
+//! the best point.
 
 use rayon::prelude::*;
 
+use crate::beam::{BeamSearch, Sequential, Tail};
 use crate::cmaes::CmaEs;
 use crate::eval::{Evaluator, Exhausted};
 use crate::grid::Grid;
@@ -311,9 +313,9 @@ pub struct Start {
 /// One independent run of a portfolio.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PortfolioRun {
-    /// `hooke-jeeves`, `cma-es` or `ils`.
+    /// `beam`, `hooke-jeeves`, `cma-es` or `ils`.
     pub method: &'static str,
-    /// Start label (`random:3`, `best-2`...).
+    /// Start label (`beam:0`, `random:3`, `best-2`...).
     pub start: String,
     /// Best point of the run.
     pub x: Vec<f64>,
@@ -326,7 +328,7 @@ pub struct PortfolioRun {
 /// Best cost against evaluations for one method of a portfolio.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MethodTrace {
-    /// `hooke-jeeves`, `cma-es`, `ils` or `polish`.
+    /// `beam`, `hooke-jeeves`, `cma-es`, `ils` or `polish`.
     pub method: &'static str,
     /// `(evaluations spent on this method so far, best cost this method has found so far)`;
     /// the runs of a method are laid end to end in run order. The `ils` and `polish` traces
@@ -345,8 +347,9 @@ pub struct PortfolioResult {
     pub evaluations: usize,
     /// The final polish found no improving single or pair move of ±1, ±2 spacings.
     pub certified: bool,
-    /// Every independent run (phase 1: Hooke–Jeeves from each start and from the random
-    /// starts, the CMA-ES runs; phase 2: the iterated-local-search chains), in a fixed order.
+    /// Every independent run (phase 0: the beams; phase 1: Hooke–Jeeves from each start and
+    /// from the random starts, the CMA-ES runs; phase 2: the iterated-local-search chains), in
+    /// a fixed order.
     pub runs: Vec<PortfolioRun>,
     /// Index into `runs` of the run whose point the polish started from.
     pub best_run: usize,
@@ -359,8 +362,11 @@ pub struct PortfolioResult {
 /// A portfolio of global lattice searches under one evaluation budget; the default method of
 /// the passage matrix.
 ///
+/// 0. **Phase 0** (only [`Portfolio::minimize_sequential`], for a [`Sequential`] problem):
+///    one [`BeamSearch`] per base policy under `beam_fraction` of the budget less the polish
+///    reserve.
 /// 1. **Phase 1** (`phase1_fraction` of the budget left after the polish reserve of twice the
-///    polish neighbourhood, split evenly between its
+///    polish neighbourhood and phase 0, split evenly between its
 ///    runs, all run concurrently): lattice Hooke–Jeeves from every given start and from
 ///    `random_starts` seeded random lattice points; `cma_runs` IPOP-CMA-ES runs.
 /// 2. **Phase 2**: `ils_chains` iterated-local-search chains from the best distinct phase-1
@@ -391,6 +397,12 @@ pub struct Portfolio {
     /// Fraction of the budget (less the polish reserve) given to phase 1, in `[0, 1]`.
     /// Default `0.25`.
     pub phase1_fraction: f64,
+    /// Fraction of the budget (less the polish reserve) given to the beam searches of
+    /// [`Portfolio::minimize_sequential`] (one per base policy), in `[0, 1]`; ignored by
+    /// [`Portfolio::minimize`]. Default `0.25`.
+    pub beam_fraction: f64,
+    /// Widest beam (the width is the largest that fits the beam's share). Default `64`.
+    pub beam_max_width: usize,
     /// Evaluate batches concurrently. Default `true`.
     pub parallel: bool,
 }
@@ -406,10 +418,15 @@ impl Default for Portfolio {
             cma_runs: 2,
             ils_chains: 2,
             phase1_fraction: 0.25,
+            beam_fraction: 0.25,
+            beam_max_width: 64,
             parallel: true,
         }
     }
 }
+
+/// The phase-0 runs a portfolio is given: `(grid, budget, starts) -> runs`.
+type Phase0<'a> = dyn Fn(&Grid, usize, &[Vec<f64>]) -> Vec<RunOut> + Sync + 'a;
 
 struct RunOut {
     run: PortfolioRun,
@@ -430,6 +447,84 @@ impl Portfolio {
         f: F,
         starts: &[Start],
         bounds: &Bounds,
+    ) -> Result<PortfolioResult, Error>
+    where
+        F: Fn(&[f64]) -> f64 + Sync,
+    {
+        self.run(&f, starts, bounds, None)
+    }
+
+    /// [`Portfolio::minimize`] for a [`Sequential`] problem whose cost `f` is (for instance
+    /// the [`StagedCache`](crate::StagedCache) of `problem`): a **phase 0** first runs one
+    /// [`BeamSearch`] per base policy of `problem` ([`Tail::Both`], started from the best of
+    /// `starts`), sharing `beam_fraction` of the budget less the polish reserve; each is as
+    /// wide as its share allows ([`BeamSearch::width_for`], at most `beam_max_width`). The
+    /// beams' points join the phase-1 runs (method `beam`, start `beam:POLICY`) as candidates
+    /// for the iterated-local-search chains and the polish; their work is charged in
+    /// evaluation equivalents. `f` and `problem` must be the same objective.
+    ///
+    /// # Errors
+    /// As [`Portfolio::minimize`]; a `beam_fraction` outside `[0, 1]`.
+    pub fn minimize_sequential<F, P>(
+        &self,
+        f: F,
+        problem: &P,
+        starts: &[Start],
+        bounds: &Bounds,
+    ) -> Result<PortfolioResult, Error>
+    where
+        F: Fn(&[f64]) -> f64 + Sync,
+        P: Sequential,
+        P::Checkpoint: Sync,
+    {
+        if !(0.0..=1.0).contains(&self.beam_fraction) {
+            return Err(Error::invalid(
+                "beam_fraction",
+                self.beam_fraction,
+                "must lie in [0, 1]",
+            ));
+        }
+        let beams = |grid: &Grid, budget: usize, xs: &[Vec<f64>]| -> Vec<RunOut> {
+            let np = problem.policies();
+            let share = budget / np.max(1);
+            if share <= xs.len() + 2 || problem.stages() != grid.dim() {
+                return Vec::new();
+            }
+            let width = BeamSearch::width_for(grid, share, Tail::Both, self.beam_max_width.max(1));
+            (0..np)
+                .filter_map(|pol| {
+                    let b = BeamSearch {
+                        width,
+                        tail: Tail::Both,
+                        max_evals: share,
+                        policy: pol,
+                        parallel: self.parallel,
+                    };
+                    let r = b.minimize(problem, grid, xs).ok()?;
+                    let idx = grid.nearest(&r.x);
+                    Some(RunOut {
+                        run: PortfolioRun {
+                            method: "beam",
+                            start: format!("beam:{pol}"),
+                            x: grid.real(&idx),
+                            f: r.f,
+                            evaluations: r.evaluations,
+                        },
+                        idx,
+                        trace: r.trace,
+                    })
+                })
+                .collect()
+        };
+        self.run(&f, starts, bounds, Some(&beams))
+    }
+
+    fn run<F>(
+        &self,
+        f: &F,
+        starts: &[Start],
+        bounds: &Bounds,
+        phase0: Option<&Phase0<'_>>,
     ) -> Result<PortfolioResult, Error>
     where
         F: Fn(&[f64]) -> f64 + Sync,
@@ -473,7 +568,18 @@ impl Portfolio {
             ));
         }
         let reserve = (2 * polish_neighbourhood(n)).min(self.max_evals / 3);
-        let phase1 = ((self.max_evals - reserve) as f64 * self.phase1_fraction) as usize;
+        // Phase 0: the beams (sequential problems only).
+        let out0: Vec<RunOut> = match phase0 {
+            Some(p0) => {
+                let b = ((self.max_evals - reserve) as f64 * self.beam_fraction) as usize;
+                let xs: Vec<Vec<f64>> = starts.iter().map(|s| s.x.clone()).collect();
+                p0(&grid, b, &xs)
+            }
+            None => Vec::new(),
+        };
+        let used0: usize = out0.iter().map(|r| r.run.evaluations).sum();
+        let phase1 =
+            (self.max_evals.saturating_sub(reserve + used0) as f64 * self.phase1_fraction) as usize;
         let share = (phase1 / tasks1).max(1);
         let hj = HookeJeeves {
             initial_step: self.hj_initial_step,
@@ -482,7 +588,6 @@ impl Portfolio {
             parallel: self.parallel,
             ..HookeJeeves::default()
         };
-        let f = &f;
         let grid = &grid;
         // Phase 1.
         let out1: Vec<RunOut> = (0..tasks1)
@@ -526,6 +631,8 @@ impl Portfolio {
                 }
             })
             .collect();
+        let mut out1 = out1;
+        out1.splice(0..0, out0);
         let used1: usize = out1.iter().map(|r| r.run.evaluations).sum();
         // Phase 2: ILS chains from the best distinct phase-1 points.
         let mut order: Vec<usize> = (0..out1.len()).collect();
@@ -610,7 +717,8 @@ impl Portfolio {
         // Traces per method.
         let mut traces: Vec<MethodTrace> = Vec::new();
         for (method, group, offset) in [
-            ("hooke-jeeves", &out1, 0usize),
+            ("beam", &out1, 0usize),
+            ("hooke-jeeves", &out1, 0),
             ("cma-es", &out1, 0),
             ("ils", &out2, used1),
         ] {

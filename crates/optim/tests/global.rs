@@ -1,11 +1,12 @@
 //! The global lattice searches on a multimodal test function with a known optimum: CMA-ES
 //! (IPOP), the lattice polish certificate, iterated local search and the portfolio, and their
-//! bit-identical results for 1 and 2 threads.
+//! bit-identical results for 1 and 2 threads; the beam search and the portfolio's beam phase on
+//! a staged tracking problem whose optimum dynamic programming gives exactly.
 
 use optim::test_functions::rastrigin;
 use optim::{
-    polish_neighbourhood, Bounds, CmaEs, Grid, HookeJeeves, IteratedLocalSearch, LatticePolish,
-    Portfolio, Start,
+    polish_neighbourhood, BeamSearch, Bounds, CmaEs, Grid, HookeJeeves, IteratedLocalSearch,
+    LatticePolish, Portfolio, Sequential, Staged, StagedCache, Start, Tail,
 };
 
 /// Rastrigin shifted so that the optimum is at `SHIFT` (inside the box [-5, 5]).
@@ -160,5 +161,154 @@ fn portfolio_finds_the_optimum_never_loses_a_start_and_is_thread_independent() {
         ..p.clone()
     }
     .minimize(shifted, &[], &b)
+    .is_err());
+}
+
+/// A double integrator tracking a target path, one acceleration per stage on the lattice
+/// -3..=3: cost Σ_k (position_k − target_k)². Positions stay integral, so dynamic programming
+/// over (position, velocity) gives the exact optimum over all 7^14 schedules.
+struct Track;
+const TARGET: [f64; 14] = [
+    0.0, 2.0, 5.0, 7.0, 8.0, 8.0, 6.0, 3.0, 1.0, 0.0, 0.0, 2.0, 5.0, 6.0,
+];
+impl Staged for Track {
+    type Checkpoint = (f64, f64, f64);
+    fn stages(&self) -> usize {
+        TARGET.len()
+    }
+    fn initial(&self) -> (f64, f64, f64) {
+        (0.0, 0.0, 0.0)
+    }
+    fn advance(&self, cp: &mut (f64, f64, f64), k: usize, x: &[f64]) -> bool {
+        cp.1 += x[k];
+        cp.0 += cp.1;
+        cp.2 += (cp.0 - TARGET[k]).powi(2);
+        true
+    }
+    fn finish(&self, cp: &(f64, f64, f64)) -> f64 {
+        cp.2
+    }
+}
+impl Sequential for Track {
+    fn policies(&self) -> usize {
+        2
+    }
+    /// Two PD laws toward the next target point (a stiff and a soft one).
+    fn base_decision(&self, cp: &(f64, f64, f64), k: usize, policy: usize) -> f64 {
+        let (kp, kd) = [(0.8, 1.0), (0.3, 0.5)][policy];
+        kp * (TARGET[k] - cp.0) - kd * cp.1
+    }
+}
+
+fn track_optimum() -> f64 {
+    use std::collections::HashMap;
+    let mut layer: HashMap<(i64, i64), f64> = HashMap::from([((0, 0), 0.0)]);
+    for &t in &TARGET {
+        let mut next: HashMap<(i64, i64), f64> = HashMap::new();
+        for (&(p, v), &c) in &layer {
+            for a in -3..=3 {
+                let (np, nv) = (p + v + a, v + a);
+                let e = next.entry((np, nv)).or_insert(f64::INFINITY);
+                *e = e.min(c + (np as f64 - t).powi(2));
+            }
+        }
+        layer = next;
+    }
+    layer.values().copied().fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn beam_search_and_the_portfolio_beam_phase_on_a_staged_problem() {
+    let b = Bounds::uniform(TARGET.len(), -3.0, 3.0).unwrap();
+    let g = Grid::new(&b, 1.0).unwrap();
+    let opt = track_optimum();
+    // The width that fits a budget does fit it, and is the widest that does.
+    let w = BeamSearch::width_for(&g, 5_000, Tail::Both, 1_000);
+    assert!(w > 1 && w < 1_000);
+    assert!(BeamSearch::cost_estimate(&g, w, Tail::Both) <= 5_000);
+    assert!(BeamSearch::cost_estimate(&g, w + 1, Tail::Both) > 5_000);
+    assert_eq!(BeamSearch::width_for(&g, 5_000, Tail::Both, 3), 3);
+    let beam = BeamSearch {
+        width: w,
+        max_evals: 5_000,
+        ..BeamSearch::default()
+    };
+    let r = beam.minimize(&Track, &g, &[]).unwrap();
+    assert!(
+        r.evaluations <= 5_000 && r.stages_fixed == TARGET.len(),
+        "{r:?}"
+    );
+    assert_eq!(r.f, Track.cost_plain(&r.x));
+    assert!(r.f <= opt * 1.2 + 1e-9, "beam {} vs optimum {opt}", r.f);
+
+    let zero = Start {
+        label: "zero".into(),
+        x: vec![0.0; TARGET.len()],
+    };
+    let p = Portfolio {
+        max_evals: 20_000,
+        seed: 4,
+        hj_initial_step: 1.0,
+        random_starts: 2,
+        cma_runs: 1,
+        ..Portfolio::default()
+    };
+    let run = |threads| {
+        pool(threads, || {
+            let cache = StagedCache::new(&Track, 32);
+            p.minimize_sequential(
+                |x: &[f64]| cache.cost(x),
+                &Track,
+                std::slice::from_ref(&zero),
+                &b,
+            )
+        })
+        .unwrap()
+    };
+    let (r1, r2) = (run(1), run(2));
+    assert_eq!(r1, r2);
+    assert!(r1.evaluations <= 20_000);
+    assert_eq!(r1.f, Track.cost_plain(&r1.x));
+    assert!(
+        (r1.f - opt).abs() < 1e-9,
+        "portfolio {} vs optimum {opt}",
+        r1.f
+    );
+    // One beam per policy, first among the runs, each charged its evaluation equivalents.
+    let beams: Vec<_> = r1.runs.iter().filter(|r| r.method == "beam").collect();
+    assert_eq!(beams.len(), 2);
+    assert_eq!(
+        (r1.runs[0].start.as_str(), r1.runs[1].start.as_str()),
+        ("beam:0", "beam:1")
+    );
+    assert!(beams
+        .iter()
+        .all(|r| r.evaluations > 0 && r.f <= Track.cost_plain(&zero.x)));
+    assert!(r1.traces.iter().any(|t| t.method == "beam"));
+    // Without beams the same settings are the plain portfolio.
+    let plain = Portfolio {
+        beam_fraction: 0.0,
+        ..p.clone()
+    };
+    let cache = StagedCache::new(&Track, 32);
+    let rp = plain
+        .minimize_sequential(
+            |x: &[f64]| cache.cost(x),
+            &Track,
+            std::slice::from_ref(&zero),
+            &b,
+        )
+        .unwrap();
+    let rq = plain.minimize(
+        |x: &[f64]| Track.cost_plain(x),
+        std::slice::from_ref(&zero),
+        &b,
+    );
+    assert_eq!(rp, rq.unwrap());
+    assert!(Portfolio {
+        beam_fraction: 1.5,
+        ..p.clone()
+    }
+    .minimize_sequential(|x: &[f64]| cache.cost(x), &Track, &[], &b)
     .is_err());
 }

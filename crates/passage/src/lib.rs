@@ -559,9 +559,12 @@ impl Scenario {
     /// every objective evaluation (from the worker threads, so keep it cheap: counters, no
     /// I/O). For progress display only: the results are those of [`Scenario::run`].
     ///
-    /// Cases run in waves: a case waits for the cases nested below it
-    /// ([`Scenario::nested_below`]), whose best schedule (over all methods) becomes one of its
-    /// starts (`nested:CASE`). Within a wave every (case × method) row runs concurrently.
+    /// Cases run in **chains**: the cases of one passage and condition form a chain, run in
+    /// increasing rudder limit, and a case starts from the best schedule (over all methods) of
+    /// the cases nested below it ([`Scenario::nested_below`], start `nested:CASE`). Chains run
+    /// concurrently, and so do the methods of a case; a case waits only for its own chain, so a
+    /// long case elsewhere in the matrix does not hold it up. The rows depend only on the
+    /// scenario, not on the thread count or the order in which chains finish.
     pub fn run_observed(
         &self,
         done: &(dyn Fn(usize) + Sync),
@@ -569,62 +572,75 @@ impl Scenario {
     ) -> Result<Vec<CaseRun>, ScenarioError> {
         use rayon::prelude::*;
         let nm = self.methods.len();
-        // Wave of each case: 1 + the largest wave below it (rudder limits strictly increase
-        // along a chain, so this terminates).
-        let mut wave = vec![usize::MAX; self.cases.len()];
-        while wave.contains(&usize::MAX) {
-            for c in 0..self.cases.len() {
-                if wave[c] != usize::MAX {
-                    continue;
-                }
-                let below = self.nested_below(c);
-                if below.iter().all(|&o| wave[o] != usize::MAX) {
-                    wave[c] = below.iter().map(|&o| wave[o] + 1).max().unwrap_or(0);
-                }
+        // Chains in order of their first case; cases in a chain by rudder limit, then file
+        // order (equal limits are not nested, so their order does not matter).
+        let mut chains: Vec<Vec<usize>> = Vec::new();
+        for c in 0..self.cases.len() {
+            let me = &self.cases[c];
+            match chains.iter_mut().find(|ch| {
+                let o = &self.cases[ch[0]];
+                o.passage == me.passage && o.condition == me.condition
+            }) {
+                Some(ch) => ch.push(c),
+                None => chains.push(vec![c]),
             }
         }
-        let mut rows: Vec<Option<CaseRun>> = (0..self.cases.len() * nm).map(|_| None).collect();
-        let waves = wave.iter().copied().max().map_or(0, |w| w + 1);
-        for w in 0..waves {
-            let jobs: Vec<(usize, usize)> = (0..self.cases.len())
-                .filter(|&c| wave[c] == w)
-                .flat_map(|c| (0..nm).map(move |m| (c, m)))
-                .collect();
-            let extra: Vec<Vec<(String, Vec<f64>)>> = jobs
-                .iter()
-                .map(|&(c, _)| {
+        for ch in &mut chains {
+            ch.sort_by(|&a, &b| {
+                self.cases[a]
+                    .rudder_max_deg
+                    .total_cmp(&self.cases[b].rudder_max_deg)
+                    .then(a.cmp(&b))
+            });
+        }
+        let out: Vec<Result<Vec<(usize, CaseRun)>, ScenarioError>> = chains
+            .par_iter()
+            .map(|ch| {
+                let mut got: Vec<(usize, CaseRun)> = Vec::new();
+                for &c in ch {
+                    let below = self.nested_below(c);
                     let mut best: Option<&CaseRun> = None;
-                    for o in self.nested_below(c) {
-                        for r in rows[o * nm..(o + 1) * nm].iter().flatten() {
-                            if best.is_none_or(|b| r.result.cost < b.result.cost) {
-                                best = Some(r);
-                            }
+                    for (i, r) in &got {
+                        if below.contains(&(i / nm))
+                            && best.is_none_or(|b| r.result.cost < b.result.cost)
+                        {
+                            best = Some(r);
                         }
                     }
-                    best.map(|b| {
-                        (
-                            format!("nested:{}", b.result.name),
-                            b.result.rudder_schedule_deg.clone(),
-                        )
-                    })
-                    .into_iter()
-                    .collect()
-                })
-                .collect();
-            let out: Vec<Result<CaseRun, ScenarioError>> = jobs
-                .par_iter()
-                .zip(&extra)
-                .map(|(&(c, m), extra)| {
-                    let i = c * nm + m;
-                    let r = self.run_case_with(&self.cases[c], self.methods[m], extra, &|cost| {
-                        evaluated(i, cost)
-                    });
-                    done(i);
-                    r
-                })
-                .collect();
-            for (&(c, m), r) in jobs.iter().zip(out) {
-                rows[c * nm + m] = Some(r?);
+                    let extra: Vec<(String, Vec<f64>)> = best
+                        .map(|b| {
+                            (
+                                format!("nested:{}", b.result.name),
+                                b.result.rudder_schedule_deg.clone(),
+                            )
+                        })
+                        .into_iter()
+                        .collect();
+                    let rows: Vec<Result<CaseRun, ScenarioError>> = (0..nm)
+                        .into_par_iter()
+                        .map(|m| {
+                            let i = c * nm + m;
+                            let r = self.run_case_with(
+                                &self.cases[c],
+                                self.methods[m],
+                                &extra,
+                                &|cost| evaluated(i, cost),
+                            );
+                            done(i);
+                            r
+                        })
+                        .collect();
+                    for (m, r) in rows.into_iter().enumerate() {
+                        got.push((c * nm + m, r?));
+                    }
+                }
+                Ok(got)
+            })
+            .collect();
+        let mut rows: Vec<Option<CaseRun>> = (0..self.cases.len() * nm).map(|_| None).collect();
+        for ch in out {
+            for (i, r) in ch? {
+                rows[i] = Some(r);
             }
         }
         Ok(rows.into_iter().flatten().collect())
@@ -767,7 +783,9 @@ impl Scenario {
                         x: x.clone(),
                     })
                     .collect();
-                let r = pf.minimize(f, &st, &bounds).map_err(optim_err)?;
+                let r = pf
+                    .minimize_sequential(f, &passage, &st, &bounds)
+                    .map_err(optim_err)?;
                 let best = &r.runs[r.best_run];
                 let quality = Quality {
                     runs: r.runs.len(),

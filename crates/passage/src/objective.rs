@@ -19,7 +19,7 @@
 //! [`optim::StagedCache`] can resume a trial from the state stored at its first changed hold
 //! (bit-identical costs; see `tests/prefix_cache.rs`).
 
-use optim::Staged;
+use optim::{Sequential, Staged};
 use shipdyn::environment::Uniform;
 use shipdyn::integrate::step;
 use shipdyn::trajectory::Trajectory;
@@ -84,6 +84,22 @@ pub struct PassageRecord {
     /// Hull clearance to land \[m\] (capped at 2 km).
     pub land_clearance: Vec<f64>,
 }
+
+impl Checkpoint {
+    /// The ship state at the hold boundary.
+    pub fn state(&self) -> &ShipState {
+        &self.state
+    }
+}
+
+/// Gains (K_ψ, T_d \[s\], look-ahead \[L\], course over ground) of the rollout helmsmen
+/// ([`Passage::helm_with`]): the best of the gain grid in disturbed conditions, in calm water,
+/// and the pilot start's own law.
+const ROLLOUT_POLICIES: [(f64, f64, f64, bool); 3] = [
+    (1.5, 80.0, 2.0, true),
+    (1.0, 40.0, 4.0, true),
+    (1.5, 20.0, 4.0, false),
+];
 
 impl Passage<'_> {
     /// Number of rudder orders (decision variables).
@@ -193,27 +209,58 @@ impl Passage<'_> {
         cost
     }
 
+    /// The look-ahead helmsman's order \[deg\] in state `s` (unrounded, unclamped):
+    /// δ = −K_ψ (ψ − ψ_d) − K_r T r toward the centre-line point 4 L ahead of the centre of
+    /// gravity (K_ψ = 1.5, T = 20 s).
+    pub fn helm_deg(&self, s: &ShipState) -> f64 {
+        let centre = self.lane.centre_line();
+        let look = 4.0 * self.ship.particulars.lpp;
+        let pos = centre.locate(self.cg(s));
+        let target = centre.point_at(pos.chainage + look);
+        let d = Vec2::new(target.x - s.x, target.y - s.y);
+        let psi_d = d.y.atan2(d.x);
+        let e = shipdyn::units::wrap_pi(s.psi - psi_d);
+        -1.5 * e.to_degrees() - 1.5 * 20.0 * s.r.to_degrees()
+    }
+
+    /// A look-ahead helmsman's order \[deg\] in state `s` (unrounded, unclamped):
+    /// δ = −K_ψ e − K_ψ T_d r with e the angle from the line of sight (centre of gravity to the
+    /// centre-line point `look_l` ship lengths ahead) to the heading, or with `cog` to the
+    /// **course over ground** (heading plus the drift angle from sway and current, so that the
+    /// helmsman holds a crab angle in a cross set).
+    pub fn helm_with(&self, s: &ShipState, k_psi: f64, t_d: f64, look_l: f64, cog: bool) -> f64 {
+        let centre = self.lane.centre_line();
+        let look = look_l * self.ship.particulars.lpp;
+        let g = self.cg(s);
+        let pos = centre.locate(g);
+        let target = centre.point_at(pos.chainage + look);
+        let psi_d = (target.y - g.y).atan2(target.x - g.x);
+        let chi = if cog {
+            let c = &self.env.0;
+            let (sn, cs) = s.psi.sin_cos();
+            let vn = s.u * cs - s.v * sn + c.current_north;
+            let ve = s.u * sn + s.v * cs + c.current_east;
+            ve.atan2(vn)
+        } else {
+            s.psi
+        };
+        let e = shipdyn::units::wrap_pi(chi - psi_d);
+        -k_psi * e.to_degrees() - k_psi * t_d * s.r.to_degrees()
+    }
+
     /// Start point from a look-ahead helmsman: every `hold` seconds he orders
     /// δ = −K_ψ (ψ − ψ_d) − K_r T r toward the centre-line point 4 L ahead (K_ψ = 1.5,
     /// T = 20 s), snapped to `lattice` and clamped to ±`max`; simulated closed loop, so the
     /// orders are a feasible held schedule.
     pub fn pilot_start(&self, lattice: f64, max: f64) -> Vec<f64> {
-        let centre = self.lane.centre_line();
         let n_orders = self.orders();
         let per_hold = (self.hold / self.dt).round() as usize;
-        let look = 4.0 * self.ship.particulars.lpp;
         let mut out = Vec::with_capacity(n_orders);
         let mut s = self.init;
         let mut order = 0.0;
         for k in 0..self.steps {
             if k % per_hold == 0 {
-                let pos = centre.locate(self.cg(&s));
-                let target = centre.point_at(pos.chainage + look);
-                let d = Vec2::new(target.x - s.x, target.y - s.y);
-                let psi_d = d.y.atan2(d.x);
-                let e = shipdyn::units::wrap_pi(s.psi - psi_d);
-                let cmd = -1.5 * e.to_degrees() - 1.5 * 20.0 * s.r.to_degrees();
-                order = ((cmd / lattice).round() * lattice).clamp(-max, max);
+                order = ((self.helm_deg(&s) / lattice).round() * lattice).clamp(-max, max);
                 out.push(order);
             }
             s = step(
@@ -232,6 +279,24 @@ impl Passage<'_> {
         }
         out.resize(n_orders, 0.0);
         out
+    }
+}
+
+/// The base policies of [`optim::BeamSearch`]'s rollouts: held-order helmsmen
+/// ([`Passage::helm_with`]) deciding from the state at the start of the hold; the search rounds
+/// the order to the lattice and clamps it to the rudder limit. The gains are the three best of
+/// a 54-point grid (K_ψ 0.5/1/1.5, T_d 20/40/80 s, look-ahead 2/4/8 L, heading or course over
+/// ground) by the cost of the helmsman's own schedule over the default matrix
+/// (`cargo run --release -p passage --example helm_gains`): none is good on its own (3–10× the
+/// best schedules' cost), they only complete the beam's prefixes.
+impl Sequential for Passage<'_> {
+    fn policies(&self) -> usize {
+        ROLLOUT_POLICIES.len()
+    }
+
+    fn base_decision(&self, cp: &Checkpoint, _k: usize, policy: usize) -> f64 {
+        let (k, td, look, cog) = ROLLOUT_POLICIES[policy];
+        self.helm_with(&cp.state, k, td, look, cog)
     }
 }
 

@@ -97,8 +97,9 @@ class Passage:
     def cost(self, x: ArrayLike) -> float:
         """Cost [m s] of the rudder orders ``x`` [deg]."""
     def cost_batch(self, x: npt.NDArray[np.float64], threads: Optional[int] = None) -> npt.NDArray[np.float64]:
-        """Costs [m s] of the rows of ``x`` [deg], shape (m, orders), in parallel without the
-        GIL; the values do not depend on ``threads``."""
+        """Costs [m s] of the schedules along the last axis of ``x`` [deg], shape
+        (..., orders); the result has the leading shape (0-d for one schedule). In parallel
+        without the GIL; the values do not depend on ``threads``."""
     def simulate(self, x: ArrayLike) -> Dict[str, Any]:
         """The ``shiproute evaluate --json`` row of ``x`` [deg] plus "trajectory"."""
     def pilot_start(self) -> npt.NDArray[np.float64]:

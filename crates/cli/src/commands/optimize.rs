@@ -9,7 +9,7 @@ use passage::{CaseRun, Scenario};
 use serde::Serialize;
 
 use crate::args::OptimizeArgs;
-use crate::output::{print_grid, print_json, time, write_atomic};
+use crate::output::{print_grid_80, print_json, time, write_atomic};
 use crate::progress::Progress;
 use crate::Failure;
 use recording::case::{self, file_stem};
@@ -187,40 +187,78 @@ pub fn run(a: OptimizeArgs) -> Result<(), Failure> {
         print_json(&results).map_err(Failure::Run)?;
     } else {
         crate::outln!("{} — {}", sc.raw.name, sc.raw.description);
-        let rows: Vec<Vec<String>> = results
+        // Two tables of at most 80 columns: the track, then the search quality.
+        let several = sc.methods.len() > 1;
+        let label = |r: &passage::CaseResult| {
+            if several {
+                format!("{} {}", r.name, r.optimizer)
+            } else {
+                r.name.clone()
+            }
+        };
+        let track: Vec<Vec<String>> = results
             .cases
             .iter()
             .map(|r| {
                 vec![
-                    r.name.clone(),
-                    r.optimizer.clone(),
+                    label(r),
                     format!("{:.0}", r.cost),
                     format!("{:.1}", r.mean_abs_xte_m),
                     format!("{:.1}", r.max_abs_xte_m),
                     format!("{:.0}", r.time_outside_lane_s),
                     format!("{:.1}", r.max_hull_outside_lane_m),
                     if r.within_lane { "yes" } else { "no" }.into(),
-                    r.evaluations.to_string(),
-                    format!("{:.2}", r.wall_s),
                 ]
             })
             .collect();
-        print_grid(
+        print_grid_80(
             &[
                 "case",
-                "optimizer",
-                "cost_m_s",
-                "mean_xte_m",
-                "max_xte_m",
-                "outside_s",
-                "hull_out_m",
-                "in_lane",
-                "evals",
-                "wall_s",
+                "cost\nm s",
+                "mean\n|XTE| m",
+                "max\n|XTE| m",
+                "out\ns",
+                "hull\nout m",
+                "in\nlane",
             ],
-            &rows,
-            &[2, 3, 4, 5, 6, 8, 9],
+            &track,
+            &[1, 2, 3, 4, 5],
         );
+        let search: Vec<Vec<String>> = results
+            .cases
+            .iter()
+            .map(|r| {
+                let q = &r.quality;
+                vec![
+                    label(r),
+                    q.best_method.clone(),
+                    format!("{}/{}", q.runs_within_1pct, q.runs),
+                    match q.certified {
+                        Some(true) => "yes",
+                        Some(false) => "no",
+                        None => "-",
+                    }
+                    .into(),
+                    r.evaluations.to_string(),
+                    format!("{:.1}", r.wall_s),
+                ]
+            })
+            .collect();
+        print_grid_80(
+            &[
+                "case",
+                "winner",
+                "runs\n<= 1 %",
+                "certi-\nfied",
+                "evals",
+                "wall\ns",
+            ],
+            &search,
+            &[2, 4, 5],
+        );
+        crate::outln!("winner: the method whose run the answer came from (then polished);");
+        crate::outln!("runs <= 1 %: independent runs within 1 % of the best cost; certified: no");
+        crate::outln!("single or pair move of 1 or 2 grid steps improves the schedule");
         crate::outln!("results and trajectories in {}", out_dir.display());
     }
     Ok(())

@@ -67,6 +67,27 @@ pub fn print_grid(header: &[&str], rows: &[Vec<String>], right: &[usize]) {
     crate::outln!("{t}");
 }
 
+/// Widest line a [`print_grid_80`] table prints.
+pub const TABLE_WIDTH: u16 = 80;
+
+/// Like [`print_grid`], but never wider than [`TABLE_WIDTH`] characters: cells wrap (at
+/// spaces where they can) when the columns do not fit.
+pub fn print_grid_80(header: &[&str], rows: &[Vec<String>], right: &[usize]) {
+    let mut t = table();
+    t.set_content_arrangement(ContentArrangement::Dynamic)
+        .set_width(TABLE_WIDTH);
+    t.set_header(header.to_vec());
+    for r in rows {
+        t.add_row(r.clone());
+    }
+    for &i in right {
+        if let Some(c) = t.column_mut(i) {
+            c.set_cell_alignment(CellAlignment::Right);
+        }
+    }
+    crate::outln!("{t}");
+}
+
 pub use recording::atomic::write_atomic;
 
 /// Checks (and creates the folder of) an output file named by `flag` before the run.
