@@ -57,8 +57,14 @@ fn table_on_stdout_progress_on_stderr_quiet_silences_it() {
         "{stdout}"
     );
     // The tables (track, then search quality: winner, runs within 1 %, certificate,
-    // evaluations) fit 80 columns, whatever the case names.
-    for line in stdout.lines() {
+    // evaluations) and their legend fit 80 columns, whatever the case names (the title and
+    // the output-folder line carry the user's text and paths).
+    let table_lines: Vec<&str> = stdout
+        .lines()
+        .filter(|l| !l.starts_with("results and trajectories in") && !l.contains(" — "))
+        .collect();
+    assert!(table_lines.len() >= 12, "{stdout}");
+    for line in table_lines {
         assert!(
             line.chars().count() <= 80,
             "{} wide: {line}",
