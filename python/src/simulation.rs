@@ -11,9 +11,9 @@ use shipdyn::{Orders, ShipState};
 use crate::conv::{f64_vec, finite, ship_arg, trajectory_dict};
 use crate::errors::{input_error, shipdyn_err};
 
-/// Most samples one call records (10 arrays of 8 bytes each: 1.6 GB). `shipdyn::simulation::
-/// simulate` has no bound of its own and allocates `duration / dt` samples up front.
-const MAX_STEPS: f64 = 2e7;
+/// Most samples one call records (10 arrays of 8 bytes each: 1.6 GB): shipdyn's guard of one
+/// simulation call, checked here first so that the message names `duration_s`.
+use shipdyn::error::MAX_STEPS;
 
 /// Rudder orders [rad] at constant propeller speed `n` [rev/s]: one order from t = 0, orders
 /// held `hold_s` each, or orders starting at `times_s`.

@@ -51,9 +51,11 @@ pub const MAX_DURATION_S: f64 = 86_400.0;
 /// Most objective evaluations per method and start.
 pub const MAX_EVALS: usize = 10_000_000;
 
-/// Most integration steps one passage may take (duration / time step): a guard against typos
-/// such as `dt_s = 0.0001` that would run for hours and record gigabytes.
-pub const MAX_STEPS: f64 = 1e6;
+/// Most integration steps one passage may take (`duration_s / control.dt_s`): a guard against
+/// typos such as `dt_s = 0.0001` that would run for hours and record gigabytes. Stricter than
+/// `shipdyn::error::MAX_STEPS` (the guard of one simulation call), because every objective
+/// evaluation integrates the whole passage, thousands of times per case.
+pub const MAX_PASSAGE_STEPS: f64 = 1e6;
 
 /// Points whose hold-boundary states the prefix cache of one (case × method) run keeps
 /// (64 × 18 checkpoints of about 100 bytes: ~120 kB per run).
@@ -254,12 +256,12 @@ impl Scenario {
                 MAX_DURATION_S,
                 "s (at least one control.hold_s)",
             )?;
-            if p.duration_s / c.dt_s > MAX_STEPS {
+            if p.duration_s / c.dt_s > MAX_PASSAGE_STEPS {
                 return Err(bad(
                     &format!("passage.{key}.duration_s"),
                     &p.duration_s,
                     &format!(
-                        "expected at most {MAX_STEPS} integration steps (duration_s / control.dt_s = {})",
+                        "expected at most {MAX_PASSAGE_STEPS} integration steps (duration_s / control.dt_s = {})",
                         p.duration_s / c.dt_s
                     ),
                 ));

@@ -618,16 +618,6 @@ fn test_course(
     Ok(out)
 }
 
-fn wrap_pi(a: f64) -> f64 {
-    let mut a = a % std::f64::consts::TAU;
-    if a > std::f64::consts::PI {
-        a -= std::f64::consts::TAU;
-    } else if a <= -std::f64::consts::PI {
-        a += std::f64::consts::TAU;
-    }
-    a
-}
-
 /// Land clearance and WOP position of one method on a route alteration.
 #[allow(clippy::too_many_arguments)]
 fn route_method(
@@ -722,7 +712,7 @@ fn route_alterations(
         let (a, b, c) = (pts[i - 1], pts[i], pts[i + 1]);
         let course_in = (b - a).course();
         let course_out = (c - b).course();
-        let change = wrap_pi(course_out - course_in);
+        let change = shipdyn::units::wrap_pi(course_out - course_in);
         let theta = change.abs().to_degrees();
         if theta < 0.1 {
             continue;
