@@ -90,6 +90,7 @@ fn turning_circle<'py>(
         wave_hs_m,
         wave_from_deg,
     })?;
+    front::report::check_imo_calm(imo, &c).map_err(shipdyn_err)?;
     let (report, traj) = py
         .detach(|| turning(&ship, &Uniform(c), &req))
         .map_err(shipdyn_err)?;
@@ -153,6 +154,7 @@ fn zigzag<'py>(
         wave_hs_m,
         wave_from_deg,
     })?;
+    front::report::check_imo_calm(imo, &c).map_err(shipdyn_err)?;
     let (report, traj) = py
         .detach(|| zigzag_test(&ship, &Uniform(c), &req))
         .map_err(shipdyn_err)?;

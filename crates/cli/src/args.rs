@@ -29,7 +29,7 @@ pub enum Command {
     Maneuver(Maneuver),
     /// Optimise rudder orders for every case of a scenario matrix (portfolio, Hooke–Jeeves, Powell).
     #[command(
-        after_help = "Example:\n  shiproute optimize scenarios/bosporus.toml --output out/bosporus --threads 2\n\nWrites, per case and optimiser, CASE-OPTIMIZER.csv and CASE-OPTIMIZER.mcap (Foxglove), and results.json."
+        after_help = "Example:\n  shiproute optimize scenarios/bosporus.toml --output out/bosporus --threads 2\n\nWrites, per case and optimiser, CASE-OPTIMIZER.csv and CASE-OPTIMIZER.mcap (Foxglove), each as soon as its row finishes, and results.json (rewritten after every row, listing the finished ones). After Ctrl-C, the same command with --resume runs only the rows not yet finished."
     )]
     Optimize(OptimizeArgs),
     /// Wheel-over point: calculator (ATT, ATMM, CRT, CROT) or, with a scenario, the planner.
@@ -83,6 +83,11 @@ pub struct OptimizeArgs {
     /// Use the scenario's quick budget (`optimizer.quick_max_evals`; CI and smoke tests).
     #[arg(long)]
     pub quick: bool,
+    /// Continue an interrupted run: keep the rows that results.json in the output folder lists
+    /// as finished and run only the others (same scenario, inputs and flags required; the
+    /// results are those of an uninterrupted run).
+    #[arg(long)]
+    pub resume: bool,
 }
 
 /// Manoeuvres.
@@ -93,11 +98,11 @@ pub enum Maneuver {
         after_help = "Example:\n  shiproute maneuver turning --ship kvlcc2 --rudder-deg 35 --side port --scale model --mcap out/turning.mcap"
     )]
     Turning {
-        /// Rudder angle [deg].
+        /// Rudder angle [deg], 0 < rudder <= the ship's rudder limit.
         #[arg(
             long = "rudder-deg",
             default_value_t = 35.0,
-            allow_negative_numbers = true
+            allow_hyphen_values = true
         )]
         rudder_deg: f64,
         /// Side of the turn.
@@ -112,18 +117,18 @@ pub enum Maneuver {
         after_help = "Example:\n  shiproute maneuver zigzag --ship kvlcc2 --rudder-deg 20 --heading-deg 20 --first stbd"
     )]
     Zigzag {
-        /// Rudder angle [deg].
+        /// Rudder angle [deg], 0 < rudder <= the ship's rudder limit.
         #[arg(
             long = "rudder-deg",
             default_value_t = 20.0,
-            allow_negative_numbers = true
+            allow_hyphen_values = true
         )]
         rudder_deg: f64,
-        /// Heading-change check angle [deg].
+        /// Heading-change check angle [deg], 0 < heading < 180.
         #[arg(
             long = "heading-deg",
             default_value_t = 20.0,
-            allow_negative_numbers = true
+            allow_hyphen_values = true
         )]
         heading_deg: f64,
         /// Side of the first rudder order.
@@ -137,14 +142,14 @@ pub enum Maneuver {
     /// checking and course keeping, stopping where the ship has the data), calm water.
     #[command(after_help = "Example:\n  shiproute maneuver imo --ship kvlcc2 --json")]
     Imo {
-        /// Built-in ship name or path to a ship TOML file (see `shiproute maneuver turning --help`).
-        #[arg(long, default_value = "kvlcc2")]
+        /// Built-in ship name or path to a ship TOML file.
+        #[arg(long, default_value = "kvlcc2", help = ship_help())]
         ship: String,
         /// Particular set of the ship file.
         #[arg(long, value_enum, default_value_t = ScaleArg::Full)]
         scale: ScaleArg,
-        /// Integration step [s] (default: the manoeuvre default of the ship).
-        #[arg(long = "dt-s", allow_negative_numbers = true)]
+        /// Integration step [s], > 0 (default: the manoeuvre default of the ship, L/V / 40).
+        #[arg(long = "dt-s", allow_hyphen_values = true)]
         dt_s: Option<f64>,
         /// Print one JSON object instead of a table.
         #[arg(long)]
@@ -152,24 +157,34 @@ pub enum Maneuver {
     },
 }
 
+/// Help of `--ship`: every built-in ship, from the one list the loader uses.
+fn ship_help() -> String {
+    format!(
+        "Built-in ship name ({}) or path to a ship TOML file",
+        front::ship::built_in_names().join(", ")
+    )
+}
+
 /// Options shared by the manoeuvres.
 #[derive(Debug, Args)]
 pub struct Common {
-    /// Built-in ship name (kvlcc2, kvlcc2-empirical, container300) or path to a ship TOML file.
-    #[arg(long, default_value = "kvlcc2")]
+    /// Built-in ship name or path to a ship TOML file.
+    #[arg(long, default_value = "kvlcc2", help = ship_help())]
     pub ship: String,
-    /// Approach speed [kn], 0 < speed <= 40 (default: the ship file's approach speed); the
-    /// propeller rpm is the self-propulsion rpm at this speed.
-    #[arg(long = "speed-kn", allow_negative_numbers = true)]
+    /// Approach speed [kn] (default: the ship file's approach speed); the propeller rpm is the
+    /// self-propulsion rpm at this speed.
+    #[arg(long = "speed-kn", allow_hyphen_values = true,
+        help = format!("Approach speed [kn], 0 < speed <= {} (default: the ship file's approach speed); the propeller rpm is the self-propulsion rpm at this speed", front::report::MAX_SPEED_KN))]
     pub speed_kn: Option<f64>,
-    /// Also run the IMO MSC.137(76) check (seven more calm-water manoeuvres at the same step).
+    /// Also run the IMO MSC.137(76) check (seven more calm-water manoeuvres at the same step);
+    /// calm water only: not with --wind-kn, --current-kn or --wave-hs-m.
     #[arg(long)]
     pub imo: bool,
     /// Particular set of the ship file.
     #[arg(long, value_enum, default_value_t = ScaleArg::Full)]
     pub scale: ScaleArg,
-    /// Integration step [s] (default L/V / 40).
-    #[arg(long = "dt-s", allow_negative_numbers = true)]
+    /// Integration step [s], > 0 (default L/V / 40).
+    #[arg(long = "dt-s", allow_hyphen_values = true)]
     pub dt_s: Option<f64>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
@@ -185,41 +200,47 @@ pub struct Common {
     #[arg(long, value_name = "RFC3339", default_value = "2026-01-01T00:00:00Z")]
     pub start_time: String,
     /// True wind speed at 10 m [kn] (uniform).
-    #[arg(long = "wind-kn", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long = "wind-kn", default_value_t = 0.0, allow_hyphen_values = true,
+        help = format!("True wind speed at 10 m [kn], 0 to {} (uniform)", front::conditions::MAX_WIND_KN))]
     pub wind_kn: f64,
     /// Direction the wind comes from [deg, clockwise from north].
     #[arg(
         long = "wind-from-deg",
         default_value_t = 0.0,
-        allow_negative_numbers = true
+        allow_hyphen_values = true,
+        help = format!("Direction the wind comes from [deg, clockwise from north], within ±{}", front::conditions::MAX_DIRECTION_DEG)
     )]
     pub wind_from_deg: f64,
     /// Current speed [kn] (uniform).
     #[arg(
         long = "current-kn",
         default_value_t = 0.0,
-        allow_negative_numbers = true
+        allow_hyphen_values = true,
+        help = format!("Current speed [kn], 0 to {} (uniform)", front::conditions::MAX_CURRENT_KN)
     )]
     pub current_kn: f64,
     /// Direction the current flows toward [deg].
     #[arg(
         long = "current-to-deg",
         default_value_t = 0.0,
-        allow_negative_numbers = true
+        allow_hyphen_values = true,
+        help = format!("Direction the current flows toward [deg], within ±{}", front::conditions::MAX_DIRECTION_DEG)
     )]
     pub current_to_deg: f64,
     /// Significant wave height [m].
     #[arg(
         long = "wave-hs-m",
         default_value_t = 0.0,
-        allow_negative_numbers = true
+        allow_hyphen_values = true,
+        help = format!("Significant wave height [m], 0 to {}", front::conditions::MAX_WAVE_HS_M)
     )]
     pub wave_hs_m: f64,
     /// Direction the waves come from [deg].
     #[arg(
         long = "wave-from-deg",
         default_value_t = 0.0,
-        allow_negative_numbers = true
+        allow_hyphen_values = true,
+        help = format!("Direction the waves come from [deg], within ±{}", front::conditions::MAX_DIRECTION_DEG)
     )]
     pub wave_from_deg: f64,
 }

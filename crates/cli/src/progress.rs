@@ -12,7 +12,8 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 /// Shared counters of one run.
 pub struct Progress {
     labels: Vec<String>,
-    budget: u64,
+    /// Per row: `(runs, max_evals)`, shown as `runs × max_evals`.
+    budgets: Vec<(usize, usize)>,
     evals: Vec<AtomicUsize>,
     best: Vec<AtomicU64>,
     done: Vec<AtomicBool>,
@@ -23,12 +24,13 @@ pub struct Progress {
 }
 
 impl Progress {
-    /// Counters for rows named `labels`, each with `budget` evaluations at most.
-    pub fn new(labels: Vec<String>, budget: usize, quiet: bool) -> Progress {
+    /// Counters for rows named `labels`, row `i` with `budgets[i] = (runs, max_evals)`:
+    /// `runs × max_evals` evaluations at most.
+    pub fn new(labels: Vec<String>, budgets: Vec<(usize, usize)>, quiet: bool) -> Progress {
         let n = labels.len();
         Progress {
             labels,
-            budget: budget.max(1) as u64,
+            budgets,
             evals: (0..n).map(|_| AtomicUsize::new(0)).collect(),
             best: (0..n)
                 .map(|_| AtomicU64::new(f64::INFINITY.to_bits()))
@@ -50,20 +52,44 @@ impl Progress {
         }
     }
 
+    /// Row `i` finished in an earlier run (`--resume`): counted as done, not printed.
+    pub fn skip(&self, i: usize) {
+        self.done[i].store(true, Ordering::Release);
+        self.finished.fetch_add(1, Ordering::AcqRel);
+    }
+
     /// Called when row `i` has finished (any thread).
     pub fn row_done(&self, i: usize) {
         self.done[i].store(true, Ordering::Release);
         let k = self.finished.fetch_add(1, Ordering::AcqRel) + 1;
         if !self.quiet && !self.tty {
             eprintln!(
-                "  [{k}/{}] {}: {} evaluations, best cost {:.0} m s ({:.1} s)",
+                "  [{k}/{}] {}: {} of {} evaluations, best cost {:.0} m s ({:.1} s)",
                 self.labels.len(),
                 self.labels[i],
                 self.evals[i].load(Ordering::Relaxed),
+                self.budget_text(i),
                 f64::from_bits(self.best[i].load(Ordering::Relaxed)),
                 self.t0.elapsed().as_secs_f64()
             );
         }
+    }
+
+    /// Row `i`'s budget as the user set it: `2 × 2000` (two starts of `max_evals` = 2000
+    /// each), or `2000`.
+    fn budget_text(&self, i: usize) -> String {
+        match self.budgets.get(i) {
+            Some(&(1, m)) => m.to_string(),
+            Some(&(r, m)) => format!("{r} × {m}"),
+            None => "?".into(),
+        }
+    }
+
+    /// Evaluations row `i` may use.
+    fn budget(&self, i: usize) -> u64 {
+        self.budgets
+            .get(i)
+            .map_or(1, |&(r, m)| (r.saturating_mul(m)).max(1) as u64)
     }
 
     /// Runs `work` while a ticker thread draws the bars (terminal, not quiet).
@@ -98,11 +124,10 @@ impl Progress {
             .progress_chars("=> "),
         );
         overall.set_prefix("overall");
-        let row_style = ProgressStyle::with_template(
-            "{prefix:>12.dim} [{bar:30.cyan/blue}] {pos:>6}/{len} evals  best {msg}",
-        )
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
+        let row_style =
+            ProgressStyle::with_template("{prefix:>12.dim} [{bar:30.cyan/blue}] {pos:>6} of {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar())
+                .progress_chars("=> ");
         let mut bars: Vec<Option<ProgressBar>> = vec![None; self.labels.len()];
         loop {
             let stopping = stop.load(Ordering::Acquire);
@@ -111,7 +136,7 @@ impl Progress {
                 let done = self.done[i].load(Ordering::Acquire);
                 match slot {
                     None if n > 0 && !done => {
-                        let b = mp.add(ProgressBar::new(self.budget));
+                        let b = mp.add(ProgressBar::new(self.budget(i)));
                         b.set_style(row_style.clone());
                         b.set_prefix(self.labels[i].clone());
                         *slot = Some(b);
@@ -124,13 +149,14 @@ impl Progress {
                     _ => {}
                 }
                 if let Some(b) = slot {
-                    b.set_position(n.min(self.budget));
+                    b.set_position(n.min(self.budget(i)));
                     let best = f64::from_bits(self.best[i].load(Ordering::Relaxed));
-                    b.set_message(if best.is_finite() {
+                    let best = if best.is_finite() {
                         format!("{best:.0} m s")
                     } else {
                         "-".into()
-                    });
+                    };
+                    b.set_message(format!("{} evals, best {best}", self.budget_text(i)));
                 }
             }
             overall.set_position(self.finished.load(Ordering::Acquire) as u64);

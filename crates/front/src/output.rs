@@ -61,6 +61,11 @@ pub fn prepare_file(what: &str, path: &Path) -> Result<(), Error> {
             path.display()
         )));
     }
+    // A device or pipe (`/dev/stdout`) is written directly, not through a temporary file in
+    // its folder: nothing to probe there.
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        return Ok(());
+    }
     let parent = path
         .parent()
         .filter(|p| !p.as_os_str().is_empty())

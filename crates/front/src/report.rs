@@ -47,7 +47,11 @@ pub(crate) fn resolve_dt(ship: &Ship, dt_s: Option<f64>) -> Result<f64> {
     match dt_s {
         None => Ok(default_dt(ship)),
         Some(dt) if dt.is_finite() && dt > 0.0 => Ok(dt),
-        Some(dt) => Err(Error::invalid("dt_s", dt, "expected a time step > 0")),
+        Some(dt) => Err(Error::invalid(
+            "dt_s",
+            crate::source::short_number(dt),
+            "expected a time step > 0",
+        )),
     }
 }
 
@@ -56,7 +60,7 @@ fn rudder_rad(ship: &Ship, rudder_deg: f64) -> Result<f64> {
     if !(rudder_deg.is_finite() && rudder_deg > 0.0 && rudder_deg <= max + 1e-9) {
         return Err(Error::invalid(
             "rudder_deg",
-            rudder_deg,
+            crate::source::short_number(rudder_deg),
             &format!("expected 0 < rudder_deg <= {max:.1} (the ship's rudder limit)"),
         ));
     }
@@ -266,6 +270,25 @@ fn approach_speed(ship: &Ship, speed_kn: Option<f64>) -> Result<f64> {
             &format!("expected 0 < speed_kn <= {MAX_SPEED_KN} kn"),
         )),
     }
+}
+
+/// The IMO MSC.137(76) criteria are defined for calm, deep, unrestricted water: a manoeuvre
+/// run in wind, current or waves cannot be judged by them, and the check (which always runs
+/// its own calm-water manoeuvres) next to such a manoeuvre would read as its verdict. Asking
+/// for both (`imo` with non-calm `conditions`) is an input error.
+pub fn check_imo_calm(imo: bool, conditions: &shipdyn::environment::Conditions) -> Result<()> {
+    let calm = conditions.wind_speed == 0.0
+        && conditions.current_north == 0.0
+        && conditions.current_east == 0.0
+        && conditions.wave_height == 0.0;
+    if imo && !calm {
+        return Err(Error::invalid(
+            "imo",
+            "true",
+            "the IMO MSC.137(76) check is for calm water: ask for it without wind, current or waves",
+        ));
+    }
+    Ok(())
 }
 
 /// The IMO check at `dt` (seven calm-water manoeuvres), as report entries.

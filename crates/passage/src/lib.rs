@@ -17,7 +17,7 @@ pub use optim;
 use std::path::Path;
 use std::time::Instant;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use shipdyn::environment::{Conditions, Uniform};
 use shipdyn::{Ship, ShipState};
 use waterway::{Direction, HullOutline, LatLon, Waterway};
@@ -511,18 +511,18 @@ impl Scenario {
         self
     }
 
-    /// Objective evaluations one (case × method) row may use.
-    pub fn row_budget(&self, method: MethodKind) -> usize {
+    /// Evaluation budget of one (case × method) row as `(runs, max_evals)`: the row may use
+    /// `runs × max_evals` evaluations. Hooke–Jeeves and Powell run `max_evals` from each of
+    /// the case's starts (`zero`, `pilot`, explicit schedules, plus the nested start of a case
+    /// nested above another); the portfolio shares one `max_evals` among all its runs.
+    pub fn row_budget(&self, case: usize, method: MethodKind) -> (usize, usize) {
         let o = &self.raw.optimizer;
         match method {
-            MethodKind::Portfolio => o.max_evals,
+            MethodKind::Portfolio => (1, o.max_evals),
             _ => {
-                o.max_evals
-                    * o.starts
-                        .iter()
-                        .filter(|s| !matches!(s, StartSection::Random(_)))
-                        .count()
-                        .max(1)
+                let nested = usize::from(!self.nested_below(case).is_empty());
+                let starts = self.starts(&self.cases[case]).0.len() + nested;
+                (starts.max(1), o.max_evals)
             }
         }
     }
@@ -572,8 +572,51 @@ impl Scenario {
         done: &(dyn Fn(usize) + Sync),
         evaluated: &(dyn Fn(usize, f64) + Sync),
     ) -> Result<Vec<CaseRun>, ScenarioError> {
+        let slots: Vec<std::sync::Mutex<Option<CaseRun>>> = (0..self.rows())
+            .map(|_| std::sync::Mutex::new(None))
+            .collect();
+        let keep = |i: usize, run: CaseRun| -> Result<(), ScenarioError> {
+            *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(run);
+            done(i);
+            Ok(())
+        };
+        self.run_resumable(vec![None; self.rows()], &keep, evaluated)?;
+        Ok(slots
+            .into_iter()
+            .filter_map(|m| m.into_inner().unwrap_or_else(|e| e.into_inner()))
+            .collect())
+    }
+
+    /// Rows of the matrix: cases × methods.
+    pub fn rows(&self) -> usize {
+        self.cases.len() * self.methods.len()
+    }
+
+    /// The engine of [`Scenario::run_observed`], for runs that write each row as it finishes
+    /// and resume after an interruption. `prior[i]` is row `i` (matrix order) when it finished
+    /// in an earlier run of the same scenario: it is not run again, and its best schedule is
+    /// what a case nested above it starts from, exactly as if it had just been computed (so a
+    /// resumed matrix gives the rows of an uninterrupted one, bit for bit, provided the prior
+    /// results carry their numbers exactly). Each row that runs is handed to `finished` (from
+    /// a worker thread) as soon as it is done; an error from `finished` stops the run after
+    /// the rows running concurrently with it. Returns every row's result in matrix order.
+    pub fn run_resumable<E: From<ScenarioError> + Send>(
+        &self,
+        prior: Vec<Option<CaseResult>>,
+        finished: &(dyn Fn(usize, CaseRun) -> Result<(), E> + Sync),
+        evaluated: &(dyn Fn(usize, f64) + Sync),
+    ) -> Result<Vec<CaseResult>, E> {
         use rayon::prelude::*;
         let nm = self.methods.len();
+        if prior.len() != self.rows() {
+            return Err(ScenarioError::run(format!(
+                "{}: {} prior rows given, the matrix has {}",
+                self.file,
+                prior.len(),
+                self.rows()
+            ))
+            .into());
+        }
         // Chains in order of their first case; cases in a chain by rudder limit, then file
         // order (equal limits are not nested, so their order does not matter).
         let mut chains: Vec<Vec<usize>> = Vec::new();
@@ -595,41 +638,40 @@ impl Scenario {
                     .then(a.cmp(&b))
             });
         }
-        let out: Vec<Result<Vec<(usize, CaseRun)>, ScenarioError>> = chains
+        let prior = &prior;
+        let out: Vec<Result<Vec<(usize, CaseResult)>, E>> = chains
             .par_iter()
             .map(|ch| {
-                let mut got: Vec<(usize, CaseRun)> = Vec::new();
+                // rows of this chain so far (prior or just run), in chain order
+                let mut got: Vec<(usize, CaseResult)> = Vec::new();
                 for &c in ch {
                     let below = self.nested_below(c);
-                    let mut best: Option<&CaseRun> = None;
+                    let mut best: Option<&CaseResult> = None;
                     for (i, r) in &got {
-                        if below.contains(&(i / nm))
-                            && best.is_none_or(|b| r.result.cost < b.result.cost)
-                        {
+                        if below.contains(&(i / nm)) && best.is_none_or(|b| r.cost < b.cost) {
                             best = Some(r);
                         }
                     }
                     let extra: Vec<(String, Vec<f64>)> = best
-                        .map(|b| {
-                            (
-                                format!("nested:{}", b.result.name),
-                                b.result.rudder_schedule_deg.clone(),
-                            )
-                        })
+                        .map(|b| (format!("nested:{}", b.name), b.rudder_schedule_deg.clone()))
                         .into_iter()
                         .collect();
-                    let rows: Vec<Result<CaseRun, ScenarioError>> = (0..nm)
+                    let rows: Vec<Result<CaseResult, E>> = (0..nm)
                         .into_par_iter()
                         .map(|m| {
                             let i = c * nm + m;
-                            let r = self.run_case_with(
+                            if let Some(r) = &prior[i] {
+                                return Ok(r.clone());
+                            }
+                            let run = self.run_case_with(
                                 &self.cases[c],
                                 self.methods[m],
                                 &extra,
                                 &|cost| evaluated(i, cost),
-                            );
-                            done(i);
-                            r
+                            )?;
+                            let result = run.result.clone();
+                            finished(i, run)?;
+                            Ok(result)
                         })
                         .collect();
                     for (m, r) in rows.into_iter().enumerate() {
@@ -639,7 +681,7 @@ impl Scenario {
                 Ok(got)
             })
             .collect();
-        let mut rows: Vec<Option<CaseRun>> = (0..self.cases.len() * nm).map(|_| None).collect();
+        let mut rows: Vec<Option<CaseResult>> = (0..self.rows()).map(|_| None).collect();
         for ch in out {
             for (i, r) in ch? {
                 rows[i] = Some(r);
@@ -906,7 +948,7 @@ pub struct CaseRun {
 }
 
 /// How trustworthy a row's best cost is.
-#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
 pub struct Quality {
     /// Independent runs (starts, random starts, CMA-ES runs, ILS chains).
     pub runs: usize,
@@ -920,7 +962,7 @@ pub struct Quality {
 }
 
 /// One row of the results (the JSON of `shiproute optimize --json`, per case and method).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct CaseResult {
     /// Case name.
     pub name: String,

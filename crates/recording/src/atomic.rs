@@ -58,15 +58,40 @@ pub fn remove_stale(dir: &Path) {
 /// A file being written under a temporary name in its final folder; [`AtomicFile::commit`]
 /// renames it into place. Dropped without commit (an error, a panic), it removes the
 /// temporary file, so no half-written file ever carries the final name.
+///
+/// A path that already exists and is not a regular file (`/dev/stdout`, a named pipe, a
+/// device) is written directly: renaming over it would replace the device or pipe itself.
 pub struct AtomicFile {
-    tmp: PathBuf,
+    /// The temporary file; `None` when writing directly to a special file.
+    tmp: Option<PathBuf>,
     path: PathBuf,
     done: bool,
 }
 
+/// An existing path that is not a regular file (device, pipe, socket).
+fn is_special(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir())
+}
+
 impl AtomicFile {
-    /// Creates `.NAME.PID.tmp` next to `path`.
+    /// Creates `.NAME.PID.tmp` next to `path` (or opens `path` itself if it is a special
+    /// file). Errors name `path`, the file the user asked for.
     pub fn create(path: &Path) -> anyhow::Result<(AtomicFile, File)> {
+        if is_special(path) {
+            let f = std::fs::OpenOptions::new()
+                .write(true)
+                .truncate(true)
+                .open(path)
+                .with_context(|| format!("cannot write {}", path.display()))?;
+            return Ok((
+                AtomicFile {
+                    tmp: None,
+                    path: path.to_path_buf(),
+                    done: false,
+                },
+                f,
+            ));
+        }
         let dir = match path.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
@@ -80,12 +105,18 @@ impl AtomicFile {
         if STOPPING.load(Ordering::SeqCst) {
             anyhow::bail!("interrupted: {} not written", path.display());
         }
-        let f = File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
+        let f = File::create(&tmp).with_context(|| {
+            format!(
+                "cannot write {}: cannot create its temporary file {}",
+                path.display(),
+                tmp.display()
+            )
+        })?;
         l.push(tmp.clone());
         drop(l);
         Ok((
             AtomicFile {
-                tmp,
+                tmp: Some(tmp),
                 path: path.to_path_buf(),
                 done: false,
             },
@@ -93,17 +124,29 @@ impl AtomicFile {
         ))
     }
 
-    /// Syncs `f` (the file returned by [`AtomicFile::create`]) and renames it into place.
+    /// The file the user asked for.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Syncs `f` (the file returned by [`AtomicFile::create`]) to the disk and renames it into
+    /// place. A failed sync (disk full, I/O error) is an error naming the final file.
     pub fn commit(mut self, f: File) -> anyhow::Result<()> {
-        f.sync_all().ok();
+        let synced = f.sync_all();
         drop(f);
+        let Some(tmp) = self.tmp.clone() else {
+            self.done = true;
+            // Devices and pipes may not support fsync: only a regular file must reach the disk.
+            return Ok(());
+        };
+        synced.with_context(|| format!("cannot write {}", self.path.display()))?;
         let mut l = live();
         if STOPPING.load(Ordering::SeqCst) {
             anyhow::bail!("interrupted: {} not written", self.path.display());
         }
-        std::fs::rename(&self.tmp, &self.path)
+        std::fs::rename(&tmp, &self.path)
             .with_context(|| format!("cannot rename to {}", self.path.display()))?;
-        l.retain(|p| p != &self.tmp);
+        l.retain(|p| p != &tmp);
         self.done = true;
         Ok(())
     }
@@ -111,10 +154,10 @@ impl AtomicFile {
 
 impl Drop for AtomicFile {
     fn drop(&mut self) {
-        if !self.done {
+        if let (false, Some(tmp)) = (self.done, &self.tmp) {
             let mut l = live();
-            let _ = std::fs::remove_file(&self.tmp);
-            l.retain(|p| p != &self.tmp);
+            let _ = std::fs::remove_file(tmp);
+            l.retain(|p| p != tmp);
         }
     }
 }

@@ -119,8 +119,8 @@ pub(crate) struct McapSink {
 impl McapSink {
     pub(crate) fn create(path: &Path) -> anyhow::Result<McapSink> {
         let (guard, f) = AtomicFile::create(path)?;
-        // Files are written one after another once the optimisation is over; zstd's own
-        // worker threads would only compete with other processes for the cores.
+        // Files are written by the search's worker threads as rows finish; zstd's own worker
+        // threads would only compete with them for the cores.
         let w = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
             .compression_threads(0)
@@ -510,7 +510,13 @@ pub fn write(path: &Path, rec: &Recording) -> anyhow::Result<Counts> {
     if tr.is_empty() {
         return Err(anyhow!("empty trajectory: nothing to record"));
     }
-    let mut out = McapSink::create(path)?;
+    let out = McapSink::create(path)?;
+    // Every later failure (disk full, I/O error) names the file the user asked for.
+    write_into(out, rec).with_context(|| format!("cannot write {}", path.display()))
+}
+
+fn write_into(mut out: McapSink, rec: &Recording) -> anyhow::Result<Counts> {
+    let tr = rec.traj;
     let ch_loc = out.channel::<LocationFix>(TOPIC_LOCATION)?;
     let schema = serde_json::to_vec(&state_schema())?;
     let ch_state = out.channel_raw(TOPIC_STATE, STATE_SCHEMA, "jsonschema", &schema, "json")?;
@@ -738,7 +744,6 @@ pub fn write(path: &Path, rec: &Recording) -> anyhow::Result<Counts> {
         &log(t_end, fm::log::Level::Info, format!("end: {}", rec.summary)),
     )?;
     count(TOPIC_LOG);
-    out.finish()
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    out.finish()?;
     Ok(counts)
 }

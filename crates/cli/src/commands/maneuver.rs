@@ -46,6 +46,15 @@ fn precheck(common: &Common) -> Result<(), Failure> {
     Ok(())
 }
 
+/// `--imo` only in calm water.
+fn imo_calm(common: &Common, c: &shipdyn::environment::Conditions) -> Result<(), Failure> {
+    front::report::check_imo_calm(common.imo, c).map_err(|_| {
+        Failure::Input(anyhow::anyhow!(
+            "invalid --imo: the IMO MSC.137(76) check is for calm water; drop --imo or the --wind-kn, --current-kn and --wave-hs-m conditions"
+        ))
+    })
+}
+
 fn finish(
     common: &Common,
     ship: &Ship,
@@ -75,6 +84,7 @@ pub fn run(m: Maneuver) -> Result<(), Failure> {
             let ship = front::ship::load(&common.ship, common.scale.name())?;
             precheck(&common)?;
             let env = Uniform(common.conditions()?);
+            imo_calm(&common, &env.0)?;
             let req = TurningRequest {
                 rudder_deg,
                 side: side.side(),
@@ -128,6 +138,7 @@ pub fn run(m: Maneuver) -> Result<(), Failure> {
         } => {
             let ship = front::ship::load(&common.ship, common.scale.name())?;
             precheck(&common)?;
+            imo_calm(&common, &common.conditions()?)?;
             let req = ZigzagRequest {
                 rudder_deg,
                 heading_deg,

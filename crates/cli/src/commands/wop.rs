@@ -22,26 +22,26 @@ pub struct WopArgs {
     /// on the flags below.
     pub scenario: Option<PathBuf>,
     /// Calculator: advance of the hard-over turning circle at 90 deg [nm].
-    #[arg(long = "advance-nm", allow_negative_numbers = true)]
+    #[arg(long = "advance-nm", allow_hyphen_values = true)]
     pub advance_nm: Option<f64>,
     /// Calculator: transfer of the hard-over turning circle at 90 deg [nm].
-    #[arg(long = "transfer-nm", allow_negative_numbers = true)]
+    #[arg(long = "transfer-nm", allow_hyphen_values = true)]
     pub transfer_nm: Option<f64>,
     /// Calculator: d_c, bridge (GNSS) to centre of gravity, positive when the bridge is aft [nm].
-    #[arg(long = "dcg-nm", allow_negative_numbers = true)]
+    #[arg(long = "dcg-nm", allow_hyphen_values = true)]
     pub dcg_nm: Option<f64>,
-    /// Calculator: course change [deg], in (0, 180] (180 itself is rejected: a reversal has no
+    /// Calculator: course change [deg], 0 < course change < 180 (a 180 deg reversal has no
     /// finite wheel-over point).
-    #[arg(long = "course-change-deg", allow_negative_numbers = true)]
+    #[arg(long = "course-change-deg", allow_hyphen_values = true)]
     pub course_change_deg: Option<f64>,
     /// Calculator, CRT/CROT: speed at the wheel-over [kn] (with --rot-deg-min and --length-nm).
-    #[arg(long = "speed-kn", allow_negative_numbers = true)]
+    #[arg(long = "speed-kn", allow_hyphen_values = true)]
     pub speed_kn: Option<f64>,
     /// Calculator, CRT/CROT: agreed rate of turn [deg/min].
-    #[arg(long = "rot-deg-min", allow_negative_numbers = true)]
+    #[arg(long = "rot-deg-min", allow_hyphen_values = true)]
     pub rot_deg_min: Option<f64>,
     /// Calculator, CRT/CROT: ship's length, the F factor [nm].
-    #[arg(long = "length-nm", allow_negative_numbers = true)]
+    #[arg(long = "length-nm", allow_hyphen_values = true)]
     pub length_nm: Option<f64>,
     /// Print one JSON object instead of a table.
     #[arg(long)]
@@ -156,6 +156,18 @@ pub fn run(a: WopArgs) -> Result<(), Failure> {
                 )));
             }
             let sc = wop::planner::load(path).map_err(planner_failure)?;
+            // Output locations are checked (their folders created) before the planner runs.
+            for (flag, p) in [("--output", &a.output), ("--mcap", &a.mcap)] {
+                if let Some(p) = p {
+                    crate::output::check_output(flag, p)?;
+                }
+            }
+            if a.mcap.is_some() && sc.route.is_none() {
+                return Err(Failure::Input(anyhow!(
+                    "--mcap records the route's alterations: the scenario {} has no route",
+                    sc.file
+                )));
+            }
             let report = wop::planner::run(&sc).map_err(planner_failure)?;
             if let Some(out) = &a.mcap {
                 write_route_mcap(&sc, &report, out)?;

@@ -228,6 +228,15 @@ impl MmgPropeller {
                 "expected 0 <= w_P0 < 1",
             ));
         }
+        // K_T(0) = k0 is the bollard-pull thrust coefficient: a propeller that does not push
+        // at J = 0 can hold no speed (every approach speed would fail later, far from here).
+        if self.k_t[0] <= 0.0 {
+            return Err(Error::invalid(
+                "propeller.k_t",
+                format!("[{}, {}, {}]", self.k_t[0], self.k_t[1], self.k_t[2]),
+                "expected K_T(J = 0) = k_t[0] > 0 (a propeller that pushes at bollard pull)",
+            ));
+        }
         Ok(())
     }
 

@@ -1,0 +1,268 @@
+//! Issue 13 rows checked from the command line: values that look like flags, numbers in
+//! messages, the IMO check only in calm water, write failures naming the user's path, the
+//! `wop` output checks before the planner runs, `--ship` help and the ranges in `--help`
+//! agreeing with the checks, examples writing under `out/`.
+
+use std::path::Path;
+
+use crate::util::shiproute;
+
+fn stderr(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn one_line_exit_2(args: &[&str], want: &str) {
+    let r = shiproute(args);
+    let err = stderr(&r);
+    assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(want), "{args:?}: {err:?} lacks {want:?}");
+    assert!(r.stdout.is_empty(), "{args:?}");
+}
+
+#[test]
+fn negative_infinity_is_a_value_and_numbers_are_short() {
+    one_line_exit_2(
+        &["maneuver", "turning", "--rudder-deg", "-inf"],
+        "invalid rudder_deg = -inf",
+    );
+    one_line_exit_2(
+        &["maneuver", "zigzag", "--heading-deg", "-inf"],
+        "invalid heading_deg = -inf",
+    );
+    one_line_exit_2(
+        &["maneuver", "turning", "--wind-kn", "-inf"],
+        "invalid --wind-kn = -inf",
+    );
+    let r = shiproute(&["maneuver", "turning", "--rudder-deg", "1e308"]);
+    let err = stderr(&r);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(err.contains("rudder_deg = 1e308:"), "{err}");
+    assert!(err.len() < 200, "{err}");
+}
+
+#[test]
+fn imo_rows_only_when_asked_and_only_in_calm_water() {
+    let plain = shiproute(&["maneuver", "turning", "--scale", "model"]);
+    assert!(plain.status.success());
+    assert!(!String::from_utf8_lossy(&plain.stdout).contains("IMO"));
+    let imo = shiproute(&["maneuver", "turning", "--scale", "model", "--imo"]);
+    assert!(imo.status.success(), "{}", stderr(&imo));
+    assert!(String::from_utf8_lossy(&imo.stdout).contains("IMO turning_advance"));
+    for (flag, v) in [
+        ("--wind-kn", "20"),
+        ("--current-kn", "1"),
+        ("--wave-hs-m", "2"),
+    ] {
+        for m in ["turning", "zigzag"] {
+            one_line_exit_2(
+                &["maneuver", m, "--imo", flag, v],
+                "invalid --imo: the IMO MSC.137(76) check is for calm water",
+            );
+        }
+    }
+}
+
+/// A failed write names the file the user asked for; a device is written in place, never
+/// replaced by a renamed temporary file.
+#[test]
+fn a_full_disk_names_the_users_file() {
+    let full = Path::new("/dev/full");
+    if !full.exists() {
+        return; // not Linux: no device that is always full
+    }
+    for flag in ["--csv", "--mcap"] {
+        let r = shiproute(&["maneuver", "turning", "--scale", "model", flag, "/dev/full"]);
+        let err = stderr(&r);
+        assert_eq!(r.status.code(), Some(1), "{flag}: {err}");
+        assert!(
+            err.starts_with("error: cannot write /dev/full") && err.contains("No space left"),
+            "{flag}: {err}"
+        );
+        assert!(!err.contains(".tmp"), "{err}");
+        let t = std::fs::metadata(full).unwrap().file_type();
+        use std::os::unix::fs::FileTypeExt;
+        assert!(t.is_char_device(), "/dev/full was replaced");
+    }
+}
+
+#[test]
+fn wop_outputs_are_checked_before_the_planner_runs() {
+    let sc = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/kemaman_wop.toml");
+    let sc = sc.to_str().unwrap();
+    // Exit 2 naming the user's path (the planner would have run first and failed with exit 1
+    // on a temporary file's name before).
+    for flag in ["--output", "--mcap"] {
+        one_line_exit_2(
+            &["wop", sc, flag, "/proc/no/such/x.json"],
+            &format!("invalid {flag} = /proc/no/such/x.json"),
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("d");
+    std::fs::create_dir(&folder).unwrap();
+    one_line_exit_2(
+        &["wop", sc, "--output", folder.to_str().unwrap()],
+        "a folder, expected a file name",
+    );
+}
+
+#[test]
+fn ship_help_lists_every_built_in_ship() {
+    for args in [
+        vec!["maneuver", "turning", "--help"],
+        vec!["maneuver", "zigzag", "--help"],
+        vec!["maneuver", "imo", "--help"],
+    ] {
+        let r = shiproute(&args);
+        let help = String::from_utf8_lossy(&r.stdout);
+        for name in front::ship::built_in_names() {
+            assert!(help.contains(name), "{args:?} lacks {name}");
+        }
+    }
+}
+
+/// Each range the help states is the one the check applies: the bound is accepted (the run
+/// may still fail physically, exit 1, but it is not refused as input) and just beyond it is
+/// an input error naming the flag.
+#[test]
+fn help_ranges_agree_with_the_checks() {
+    let help =
+        String::from_utf8_lossy(&shiproute(&["maneuver", "turning", "--help"]).stdout).into_owned();
+    let m = front::conditions::MAX_WIND_KN;
+    let c = front::conditions::MAX_CURRENT_KN;
+    let h = front::conditions::MAX_WAVE_HS_M;
+    let d = front::conditions::MAX_DIRECTION_DEG;
+    let s = front::report::MAX_SPEED_KN;
+    for text in [
+        format!("[kn], 0 to {m} (uniform)"),
+        format!("[kn], 0 to {c} (uniform)"),
+        format!("[m], 0 to {h}"),
+        format!("within ±{d}"),
+        format!("0 < speed <= {s}"),
+        "0 < rudder <= the ship's rudder limit".to_string(),
+        "[s], > 0".to_string(),
+    ] {
+        assert!(help.contains(&text), "turning --help lacks {text:?}");
+    }
+    let zz =
+        String::from_utf8_lossy(&shiproute(&["maneuver", "zigzag", "--help"]).stdout).into_owned();
+    assert!(zz.contains("0 < heading < 180"));
+    let base = [
+        "maneuver",
+        "turning",
+        "--scale",
+        "model",
+        "--rudder-deg",
+        "35",
+    ];
+    let beyond = |v: f64| format!("{}", v * 1.001 + 0.001);
+    for (flag, max) in [
+        ("--wind-kn", m),
+        ("--current-kn", c),
+        ("--wave-hs-m", h),
+        ("--wind-from-deg", d),
+        ("--current-to-deg", d),
+        ("--wave-from-deg", d),
+    ] {
+        let mut args = base.to_vec();
+        let at = format!("{max}");
+        args.extend([flag, &at]);
+        let r = shiproute(&args);
+        assert_ne!(r.status.code(), Some(2), "{flag} {at}: {}", stderr(&r));
+        let mut args = base.to_vec();
+        let out = beyond(max);
+        args.extend([flag, &out]);
+        one_line_exit_2(&args, &format!("invalid {flag} = "));
+        let mut args = base.to_vec();
+        args.extend([flag, "-0.5"]);
+        if !flag.ends_with("-deg") {
+            one_line_exit_2(&args, &format!("invalid {flag} = -0.5"));
+        }
+    }
+    for v in ["0", &beyond(s)] {
+        one_line_exit_2(
+            &["maneuver", "turning", "--speed-kn", v],
+            "invalid speed_kn = ",
+        );
+    }
+    one_line_exit_2(
+        &["maneuver", "turning", "--rudder-deg", "35.1"],
+        "expected 0 < rudder_deg <= 35",
+    );
+    one_line_exit_2(
+        &["maneuver", "turning", "--rudder-deg", "0"],
+        "expected 0 < rudder_deg",
+    );
+    one_line_exit_2(
+        &["maneuver", "zigzag", "--heading-deg", "180"],
+        "expected 0 < heading_deg < 180",
+    );
+    one_line_exit_2(&["maneuver", "turning", "--dt-s", "0"], "invalid dt_s = 0");
+    // wop: 0 < course change < 180.
+    let wop = String::from_utf8_lossy(&shiproute(&["wop", "--help"]).stdout).into_owned();
+    assert!(wop.contains("0 < course change < 180"), "{wop}");
+    let calc = [
+        "wop",
+        "--advance-nm",
+        "0.362",
+        "--transfer-nm",
+        "0.169",
+        "--dcg-nm",
+        "0.0425",
+        "--course-change-deg",
+    ];
+    for bad in ["180", "0"] {
+        let mut a = calc.to_vec();
+        a.push(bad);
+        let r = shiproute(&a);
+        assert_eq!(r.status.code(), Some(2), "{bad}: {}", stderr(&r));
+    }
+    let mut a = calc.to_vec();
+    a.push("179.9");
+    assert!(shiproute(&a).status.success());
+}
+
+/// Every output path in the README's and the help's examples is under `out/` (git-ignored),
+/// or a placeholder.
+#[test]
+fn examples_write_under_out() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mut texts = vec![(
+        "README.md".to_string(),
+        std::fs::read_to_string(root.join("README.md")).unwrap(),
+    )];
+    for args in [
+        vec!["--help"],
+        vec!["optimize", "--help"],
+        vec!["maneuver", "turning", "--help"],
+        vec!["maneuver", "zigzag", "--help"],
+        vec!["wop", "--help"],
+        vec!["evaluate", "--help"],
+    ] {
+        let out = shiproute(&args);
+        texts.push((
+            format!("{args:?}"),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+        ));
+    }
+    let mut checked = 0;
+    for (what, text) in &texts {
+        for line in text.lines().filter(|l| l.contains("shiproute ")) {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            for w in words.windows(2) {
+                if ["--mcap", "--csv", "--output"].contains(&w[0]) {
+                    let p = w[1].trim_end_matches([']', ')', '`']);
+                    let placeholder = p.chars().all(|c| c.is_ascii_uppercase() || c == '_');
+                    assert!(
+                        placeholder || p.starts_with("out/"),
+                        "{what}: {} {p} does not write under out/",
+                        w[0]
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked >= 5, "only {checked} output paths found");
+}
