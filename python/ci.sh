@@ -24,8 +24,8 @@ step "fresh venv in $WORK/venv"
 VPY="$WORK/venv/bin/python"
 # Everything the tests import (see pyproject's [test] and [distributed] extras): a test skipped
 # for a missing module fails the run below. dask + distributed: test_distributed.py runs a
-# LocalCluster of 2 worker processes (shiproute.distributed).
-"$VPY" -m pip install -q maturin numpy pytest scipy mcap mcap-protobuf-support \
+# LocalCluster of 2 worker processes (shiproute.distributed); hypothesis: test_fuzz.py.
+"$VPY" -m pip install -q maturin numpy pytest hypothesis scipy mcap mcap-protobuf-support \
     'tomli; python_version < "3.11"' dask distributed
 
 step "maturin build --release"

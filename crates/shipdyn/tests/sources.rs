@@ -548,16 +548,27 @@ fn rps_for_speed_balances_the_surge_force() {
         let e = rps_for_speed(&ship, bad, &Conditions::default(), 0.0).unwrap_err();
         assert!(e.to_string().contains("expected a speed > 0"), "{e}");
     }
-    // A propeller that never pushes ahead: no balance, an error (not a loop or a NaN).
+    // A propeller that does not push at bollard pull is refused when the ship is built.
     let text = include_str!("../../../ships/kvlcc2.toml").replace(
         "k_t = [0.2931, -0.2753, -0.1385]",
         "k_t = [-0.01, 0.0, 0.0]",
     );
-    let astern = shipdyn::ShipFile::from_toml(&text, "astern")
+    let e = shipdyn::ShipFile::from_toml(&text, "astern")
+        .unwrap()
+        .build("full")
+        .unwrap_err();
+    assert!(e.to_string().contains("k_t[0] > 0"), "{e}");
+    // One that pushes only at J below 1e-30: no balance within the rpm searched, an error (not
+    // a loop or a NaN).
+    let text = include_str!("../../../ships/kvlcc2.toml").replace(
+        "k_t = [0.2931, -0.2753, -0.1385]",
+        "k_t = [1e-30, -1.0, 0.0]",
+    );
+    let weak = shipdyn::ShipFile::from_toml(&text, "weak")
         .unwrap()
         .build("full")
         .unwrap();
-    let e = rps_for_speed(&astern, u, &Conditions::default(), 0.0).unwrap_err();
+    let e = rps_for_speed(&weak, u, &Conditions::default(), 0.0).unwrap_err();
     assert!(e.to_string().contains("no propeller speed balances"), "{e}");
     // A hull that is pushed ahead with the propeller stopped (negative resistance): an error.
     let text =
