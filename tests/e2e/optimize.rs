@@ -77,6 +77,11 @@ fn table_on_stdout_progress_on_stderr_quiet_silences_it() {
     );
     let stderr = String::from_utf8_lossy(&r.stderr);
     assert!(stderr.contains("[4/4]"), "no progress lines: {stderr}");
+    // The budget as the user set it: two starts of max_evals = 50 each, not "100".
+    assert!(
+        stderr.contains(" of 2 × 50 evaluations"),
+        "budget not shown as starts × max_evals: {stderr}"
+    );
     let q = shiproute(&[
         "optimize",
         &small_scenario(),
