@@ -1245,16 +1245,17 @@ fn rps_for_speed_far_from_the_design_point() {
     // A propeller without thrust (K_T ≡ 0) is refused when the ship is built (issue 13); a
     // nearly dead one (K_T > 0 only below J = 1e-30) gives no balance: an error, not an
     // overflowed n.
-    let text = include_str!("../../../ships/kvlcc2.toml").replace(
-        "k_t = [0.2931, -0.2753, -0.1385]",
-        "k_t = [0.0, 0.0, 0.0]",
-    );
+    let text = include_str!("../../../ships/kvlcc2.toml")
+        .replace("k_t = [0.2931, -0.2753, -0.1385]", "k_t = [0.0, 0.0, 0.0]");
     let e = shipdyn::ShipFile::from_toml(&text, "dead")
         .unwrap()
         .build("full")
         .unwrap_err();
     assert!(e.to_string().contains("k_t[0] > 0"), "{e}");
-    let dead = variant("k_t = [0.2931, -0.2753, -0.1385]", "k_t = [1e-30, -1.0, 0.0]");
+    let dead = variant(
+        "k_t = [0.2931, -0.2753, -0.1385]",
+        "k_t = [1e-30, -1.0, 0.0]",
+    );
     let e = rps_for_speed(&dead, u, &calm, 0.0).unwrap_err();
     assert!(e.to_string().contains("no propeller speed balances"), "{e}");
 }
