@@ -184,7 +184,13 @@ fn toml_value_at(
         for (i, v) in obj.try_iter()?.enumerate() {
             let at = format!("{place}[{i}]");
             let v = toml_value_at(&v?, file, &at, depth + 1)?
-                .ok_or_else(|| PyTypeError::new_err(format!("{file}: {at}: None in a list")))?;
+                // TOML has no null: None as a table value means "absent", in a list it is a
+                // bad value of the scenario (InputError, like any other bad value).
+                .ok_or_else(|| {
+                    input_error(format!(
+                        "{file}: invalid {at} = None: a list element must be a value (TOML has no null)"
+                    ))
+                })?;
             items.push(v);
         }
         V::Array(items)

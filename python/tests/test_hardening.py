@@ -79,3 +79,11 @@ def test_start_time_the_recording_cannot_carry(tmp_path):
     r = shiproute.turning_circle("kvlcc2", scale="model")
     with pytest.raises(shiproute.InputError, match="start_time"):
         shiproute.write_mcap(r, tmp_path / "x.mcap", start_time="2200-01-01T00:00:00Z")
+
+
+def test_none_in_a_list_is_an_input_error():
+    # found by test_fuzz.py: TOML has no null, so None inside a list is a bad scenario value
+    d = small_dict()
+    d["optimizer"]["starts"] = [None, "pilot"]
+    with pytest.raises(shiproute.InputError, match=r"^<dict>: invalid optimizer\.starts\[0\] = None"):
+        shiproute.optimize(d, base_dir=DATA)
