@@ -13,7 +13,7 @@ use shipdyn::manoeuvre::{turning_circle, TurningSettings};
 use shipdyn::ship::Ship;
 use shipdyn::units;
 
-use crate::report::{resolve_dt, MAX_SPEED_KN};
+use crate::report::{quarter_and_half_turn, resolve_dt, MAX_SPEED_KN};
 
 /// Turning indices of a batch, one entry per requested turn (columns, input order).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -74,17 +74,7 @@ fn one<E: Environment + Sync + ?Sized>(
     settings.speed = Some(u0);
     let t = turning_circle(ship, env, &settings)?;
     let l = ship.particulars.lpp;
-    let missing = |what: &str| Error::Incomplete {
-        manoeuvre: "turning circle".into(),
-        t_max: f64::NAN,
-        what: what.into(),
-    };
-    let e90 = *t
-        .event(90.0)
-        .ok_or_else(|| missing("no 90 deg heading change"))?;
-    let e180 = *t
-        .event(180.0)
-        .ok_or_else(|| missing("no 180 deg heading change"))?;
+    let (e90, e180) = quarter_and_half_turn(&t)?;
     Ok(Row([
         e90.advance / l,
         e90.transfer / l,

@@ -11,7 +11,9 @@ use shipdyn::environment::Environment;
 use shipdyn::error::{Error, Result};
 use shipdyn::imo;
 pub use shipdyn::manoeuvre::Side;
-use shipdyn::manoeuvre::{turning_circle, zigzag, TurningSettings, ZigzagSettings};
+use shipdyn::manoeuvre::{
+    turning_circle, zigzag, HeadingEvent, TurningResult, TurningSettings, ZigzagSettings,
+};
 use shipdyn::ship::Ship;
 use shipdyn::trajectory::Trajectory;
 use shipdyn::units;
@@ -297,6 +299,23 @@ pub fn imo_check(ship: &Ship, dt_s: Option<f64>) -> Result<BTreeMap<String, ImoE
     Ok(imo_entries(&imo::check(ship, dt)?))
 }
 
+/// The 90° and 180° heading-change events of a turn (advance, transfer, tactical diameter and
+/// their times), or the run failure naming the one the turn never reached.
+pub(crate) fn quarter_and_half_turn(t: &TurningResult) -> Result<(HeadingEvent, HeadingEvent)> {
+    let missing = |what: &str| Error::Incomplete {
+        manoeuvre: "turning circle".into(),
+        t_max: f64::NAN,
+        what: what.into(),
+    };
+    let e90 = *t
+        .event(90.0)
+        .ok_or_else(|| missing("no 90 deg heading change"))?;
+    let e180 = *t
+        .event(180.0)
+        .ok_or_else(|| missing("no 180 deg heading change"))?;
+    Ok((e90, e180))
+}
+
 /// Runs a turning circle from user units and returns its report and time history.
 pub fn turning<E: Environment + ?Sized>(
     ship: &Ship,
@@ -310,17 +329,7 @@ pub fn turning<E: Environment + ?Sized>(
     settings.speed = req.speed_kn.map(|_| u0);
     let t = turning_circle(ship, env, &settings)?;
     let l = ship.particulars.lpp;
-    let missing = |what: &str| Error::Incomplete {
-        manoeuvre: "turning circle".into(),
-        t_max: f64::NAN,
-        what: what.into(),
-    };
-    let e90 = *t
-        .event(90.0)
-        .ok_or_else(|| missing("no 90 deg heading change"))?;
-    let e180 = *t
-        .event(180.0)
-        .ok_or_else(|| missing("no 180 deg heading change"))?;
+    let (e90, e180) = quarter_and_half_turn(&t)?;
     let imo = if req.imo {
         Some(imo_entries(&imo::check(ship, dt)?))
     } else {
