@@ -318,32 +318,15 @@ pub fn identify(
 
     // Global stage on the unit box.
     let range: Vec<f64> = (0..p).map(|j| upper[j] - lower[j]).collect();
-    let to_coef = |w: &[f64]| -> Vec<f64> { (0..p).map(|j| lower[j] + w[j] * range[j]).collect() };
-    let mut coef = x0.clone();
-    let mut cost_global = cost_start;
-    if settings.global_evals > 0 {
-        let w0: Vec<f64> = (0..p).map(|j| (x0[j] - lower[j]) / range[j]).collect();
-        let mut starts = vec![w0];
-        let mut rng = optim::rng::Rng::new(settings.seed);
-        for _ in 0..settings.global_starts {
-            starts.push((0..p).map(|_| rng.uniform()).collect());
-        }
-        let hj = optim::HookeJeeves {
-            initial_step: 0.125,
-            min_step: 1e-3,
-            max_evals: (settings.global_evals / starts.len()).max(1),
-            ..Default::default()
-        };
-        let unit = optim::Bounds::uniform(p, 0.0, 1.0)?;
-        let f = |w: &[f64]| prob.cost(&to_coef(w), &init0);
-        let ms = optim::multi_start(&hj, &f, &starts, Some(&unit))?;
-        evaluations += ms.runs.iter().map(|r| r.evaluations).sum::<usize>();
-        let best = &ms.runs[ms.best_index];
-        if best.f < cost_start {
-            coef = to_coef(&best.x);
-            cost_global = best.f;
-        }
-    }
+    let (coef, cost_global, global) = global_stage(
+        |c: &[f64]| prob.cost(c, &init0),
+        &x0,
+        &lower,
+        &upper,
+        cost_start,
+        settings,
+    )?;
+    evaluations += global;
 
     // Levenberg–Marquardt on coefficients + nuisances.
     let nt = trials.len();
@@ -493,6 +476,52 @@ pub(crate) struct LmOutcome {
     pub cost: f64,
     pub iterations: usize,
     pub evaluations: usize,
+}
+
+/// The global stage of both fits: Hooke–Jeeves from the starting model and from
+/// `settings.global_starts` random points of the unit box (seeded by `settings.seed`), each
+/// with an equal share of `settings.global_evals`, on the coefficients scaled to `[0, 1]` by
+/// their bounds. Returns the best coefficients (the start `x0` unless a run beats
+/// `cost_start`), their cost and the evaluations used; with a zero budget it evaluates nothing.
+pub(crate) fn global_stage<F>(
+    cost: F,
+    x0: &[f64],
+    lower: &[f64],
+    upper: &[f64],
+    cost_start: f64,
+    settings: &Settings,
+) -> Result<(Vec<f64>, f64, usize)>
+where
+    F: Fn(&[f64]) -> f64 + Sync,
+{
+    let p = x0.len();
+    if settings.global_evals == 0 {
+        return Ok((x0.to_vec(), cost_start, 0));
+    }
+    let range: Vec<f64> = (0..p).map(|j| upper[j] - lower[j]).collect();
+    let to_coef = |w: &[f64]| -> Vec<f64> { (0..p).map(|j| lower[j] + w[j] * range[j]).collect() };
+    let w0: Vec<f64> = (0..p).map(|j| (x0[j] - lower[j]) / range[j]).collect();
+    let mut starts = vec![w0];
+    let mut rng = optim::rng::Rng::new(settings.seed);
+    for _ in 0..settings.global_starts {
+        starts.push((0..p).map(|_| rng.uniform()).collect());
+    }
+    let hj = optim::HookeJeeves {
+        initial_step: 0.125,
+        min_step: 1e-3,
+        max_evals: (settings.global_evals / starts.len()).max(1),
+        ..Default::default()
+    };
+    let unit = optim::Bounds::uniform(p, 0.0, 1.0)?;
+    let f = |w: &[f64]| cost(&to_coef(w));
+    let ms = optim::multi_start(&hj, &f, &starts, Some(&unit))?;
+    let evaluations = ms.runs.iter().map(|r| r.evaluations).sum::<usize>();
+    let best = ms.best();
+    if best.f < cost_start {
+        Ok((to_coef(&best.x), best.f, evaluations))
+    } else {
+        Ok((x0.to_vec(), cost_start, evaluations))
+    }
 }
 
 /// Levenberg–Marquardt from `theta` (residuals `r` there): see the module documentation.

@@ -17,7 +17,7 @@ use shipdyn::manoeuvre::{turning_circle, zigzag, TurningSettings, ZigzagSettings
 use shipdyn::Ship;
 
 use crate::error::{Error, Result};
-use crate::fit::{levenberg_marquardt, normal, uncertainty, Fit, Settings};
+use crate::fit::{global_stage, levenberg_marquardt, normal, uncertainty, Fit, Settings};
 use crate::model;
 
 /// One indices target.
@@ -215,35 +215,9 @@ pub fn identify_indices(
             "the starting model fails a target manoeuvre",
         ));
     }
-    let mut coef = x0.clone();
-    let mut cost_global = cost_start;
-    let mut evaluations = 1;
-    if settings.global_evals > 0 {
-        let to_coef =
-            |w: &[f64]| -> Vec<f64> { (0..p).map(|j| lower[j] + w[j] * range[j]).collect() };
-        let mut starts = vec![(0..p)
-            .map(|j| (x0[j] - lower[j]) / range[j])
-            .collect::<Vec<f64>>()];
-        let mut rng = optim::rng::Rng::new(settings.seed);
-        for _ in 0..settings.global_starts {
-            starts.push((0..p).map(|_| rng.uniform()).collect());
-        }
-        let hj = optim::HookeJeeves {
-            initial_step: 0.125,
-            min_step: 1e-3,
-            max_evals: (settings.global_evals / starts.len()).max(1),
-            ..Default::default()
-        };
-        let unit = optim::Bounds::uniform(p, 0.0, 1.0)?;
-        let f = |w: &[f64]| cost(&to_coef(w));
-        let ms = optim::multi_start(&hj, &f, &starts, Some(&unit))?;
-        evaluations += ms.runs.iter().map(|r| r.evaluations).sum::<usize>();
-        let best = ms.best();
-        if best.f < cost_start {
-            coef = to_coef(&best.x);
-            cost_global = best.f;
-        }
-    }
+    let (coef, cost_global, global) =
+        global_stage(cost, &x0, &lower, &upper, cost_start, settings)?;
+    let mut evaluations = 1 + global;
     let steps: Vec<f64> = range.iter().map(|r| 1e-4 * r).collect();
     let project = |th: &mut [f64]| {
         for j in 0..p {
