@@ -197,28 +197,11 @@ fn mmg_forces<const N: usize>(
     });
 
     // MmgHull::hull_forces_motion.
-    let c = &hull.c;
     let mut hx = [0.0; N];
     let mut hy = [0.0; N];
     let mut hn = [0.0; N];
     for i in 0..N {
-        let vp = vp[i];
-        let rp = rp[i];
-        let v2 = vp * vp;
-        let r2 = rp * rp;
-        let xh = -c.r0_prime + c.x_vv * v2 + c.x_vr * vp * rp + c.x_rr * r2 + c.x_vvvv * v2 * v2;
-        let yh = c.y_v * vp
-            + c.y_r * rp
-            + c.y_vvv * v2 * vp
-            + c.y_vvr * v2 * rp
-            + c.y_vrr * vp * r2
-            + c.y_rrr * r2 * rp;
-        let nh = c.n_v * vp
-            + c.n_r * rp
-            + c.n_vvv * v2 * vp
-            + c.n_vvr * v2 * rp
-            + c.n_vrr * vp * r2
-            + c.n_rrr * r2 * rp;
+        let (xh, yh, nh) = hull.c.polynomial(vp[i], rp[i]);
         let q = hull.half_rho_l_d * s_speed[i] * s_speed[i];
         let (x, y, n) = (q * xh, q * yh, q * hull.lpp * nh);
         hx[i] = if has[i] { x } else { 0.0 };

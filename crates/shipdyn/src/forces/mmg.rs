@@ -133,25 +133,13 @@ impl MmgHull {
     }
 }
 
-impl HullModel for MmgHull {
-    /// Yasukawa & Yoshimura (2015) eq. 8:
-    /// X'_H = −R'_0 + X'_vv v'² + X'_vr v' r' + X'_rr r'² + X'_vvvv v'⁴,
-    /// Y'_H = Y'_v v' + Y'_r r' + Y'_vvv v'³ + Y'_vvr v'² r' + Y'_vrr v' r'² + Y'_rrr r'³, N'_H alike.
-    #[inline]
-    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
-        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
-    }
-
-    /// Evaluated at [`Motion::hull_scaling`]: the polynomial as published while |r'| ≤ 2, with
-    /// the speed floored at |r| L / 2 beyond (finite forces as U → 0 while turning).
-    #[inline]
-    fn hull_forces_motion(&self, m: &Motion) -> Forces {
-        let c = &self.c;
-        let Some(s) = m.hull_scaling() else {
-            return Forces::default();
-        };
-        let vp = s.v_prime;
-        let rp = s.r_prime;
+impl MmgHullCoefficients {
+    /// The non-dimensional hull forces (X'_H, Y'_H, N'_H) at (v', r'), Yasukawa & Yoshimura
+    /// (2015) eq. 8 (see [`MmgHull`]'s `hull_forces`). One expression for the scalar path and
+    /// the lockstep lanes ([`crate::lanes`]), so both round alike.
+    #[inline(always)]
+    pub(crate) fn polynomial(&self, vp: f64, rp: f64) -> (f64, f64, f64) {
+        let c = self;
         let v2 = vp * vp;
         let r2 = rp * rp;
         let xh = -c.r0_prime + c.x_vv * v2 + c.x_vr * vp * rp + c.x_rr * r2 + c.x_vvvv * v2 * v2;
@@ -167,6 +155,27 @@ impl HullModel for MmgHull {
             + c.n_vvr * v2 * rp
             + c.n_vrr * vp * r2
             + c.n_rrr * r2 * rp;
+        (xh, yh, nh)
+    }
+}
+
+impl HullModel for MmgHull {
+    /// Yasukawa & Yoshimura (2015) eq. 8:
+    /// X'_H = −R'_0 + X'_vv v'² + X'_vr v' r' + X'_rr r'² + X'_vvvv v'⁴,
+    /// Y'_H = Y'_v v' + Y'_r r' + Y'_vvv v'³ + Y'_vvr v'² r' + Y'_vrr v' r'² + Y'_rrr r'³, N'_H alike.
+    #[inline]
+    fn hull_forces(&self, u: f64, v: f64, r: f64) -> Forces {
+        self.hull_forces_motion(&Motion::new(u, v, r, self.lpp))
+    }
+
+    /// Evaluated at [`Motion::hull_scaling`]: the polynomial as published while |r'| ≤ 2, with
+    /// the speed floored at |r| L / 2 beyond (finite forces as U → 0 while turning).
+    #[inline]
+    fn hull_forces_motion(&self, m: &Motion) -> Forces {
+        let Some(s) = m.hull_scaling() else {
+            return Forces::default();
+        };
+        let (xh, yh, nh) = self.c.polynomial(s.v_prime, s.r_prime);
         let q = self.half_rho_l_d * s.speed * s.speed;
         Forces {
             x: q * xh,
