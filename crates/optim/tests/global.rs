@@ -6,7 +6,8 @@
 use optim::test_functions::rastrigin;
 use optim::{
     polish_neighbourhood, BeamSearch, Bounds, CmaEs, Grid, HookeJeeves, IlsSettings,
-    IteratedLocalSearch, LatticePolish, Portfolio, Sequential, Staged, StagedCache, Start, Tail,
+    IteratedLocalSearch, LatticePolish, Portfolio, PortfolioResult, Sequential, Staged,
+    StagedCache, Start, Tail,
 };
 
 /// Rastrigin shifted so that the optimum is at `SHIFT` (inside the box [-5, 5]).
@@ -29,6 +30,31 @@ fn pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
         .build()
         .unwrap()
         .install(f)
+}
+
+/// The start of the portfolio tests, far from the optimum in one corner.
+fn far_start() -> Start {
+    Start {
+        label: "far".into(),
+        x: vec![-4.0; 8],
+    }
+}
+
+/// Runs `p` from `start` with 1 and with 2 threads and checks that both give the same result
+/// and that every trace's evaluation counts grow while its costs never rise.
+fn portfolio_on_1_and_2_threads(p: &Portfolio, start: &Start, b: &Bounds) -> PortfolioResult {
+    let r1 = pool(1, || p.minimize(shifted, std::slice::from_ref(start), b)).unwrap();
+    let r2 = pool(2, || p.minimize(shifted, std::slice::from_ref(start), b)).unwrap();
+    assert_eq!(r1, r2);
+    for t in &r1.traces {
+        assert!(
+            t.points
+                .windows(2)
+                .all(|w| w[1].0 >= w[0].0 && w[1].1 <= w[0].1),
+            "{t:?}"
+        );
+    }
+    r1
 }
 
 #[test]
@@ -131,10 +157,7 @@ fn iterated_local_search_escapes_from_a_far_start() {
 #[test]
 fn portfolio_finds_the_optimum_never_loses_a_start_and_is_thread_independent() {
     let (b, _) = grid();
-    let start = Start {
-        label: "far".into(),
-        x: vec![-4.0; 8],
-    };
+    let start = far_start();
     let p = Portfolio {
         max_evals: 30_000,
         seed: 9,
@@ -142,23 +165,13 @@ fn portfolio_finds_the_optimum_never_loses_a_start_and_is_thread_independent() {
         hj_initial_step: 0.5,
         ..Portfolio::default()
     };
-    let r1 = pool(1, || p.minimize(shifted, std::slice::from_ref(&start), &b)).unwrap();
-    let r2 = pool(2, || p.minimize(shifted, std::slice::from_ref(&start), &b)).unwrap();
-    assert_eq!(r1, r2);
+    let r1 = portfolio_on_1_and_2_threads(&p, &start, &b);
     assert!(r1.f < 1e-9, "{} {:?}", r1.f, r1.runs);
     assert!(r1.certified);
     assert!(r1.evaluations <= 30_000);
     assert!(r1.runs_within_1pct >= 1);
     assert_eq!(r1.runs.len(), 1 + 2 + 1 + 1);
     assert!(r1.f <= shifted(&start.x));
-    for t in &r1.traces {
-        assert!(
-            t.points
-                .windows(2)
-                .all(|w| w[1].0 >= w[0].0 && w[1].1 <= w[0].1),
-            "{t:?}"
-        );
-    }
     // A start that is already optimal is kept with a tiny budget.
     let opt = Start {
         label: "opt".into(),
@@ -192,10 +205,7 @@ fn portfolio_finds_the_optimum_never_loses_a_start_and_is_thread_independent() {
 #[test]
 fn portfolio_chains_by_successive_halving() {
     let (b, _) = grid();
-    let start = Start {
-        label: "far".into(),
-        x: vec![-4.0; 8],
-    };
+    let start = far_start();
     let p = Portfolio {
         max_evals: 12_000,
         seed: 5,
@@ -210,9 +220,7 @@ fn portfolio_chains_by_successive_halving() {
         },
         ..Portfolio::default()
     };
-    let r1 = pool(1, || p.minimize(shifted, std::slice::from_ref(&start), &b)).unwrap();
-    let r2 = pool(2, || p.minimize(shifted, std::slice::from_ref(&start), &b)).unwrap();
-    assert_eq!(r1, r2);
+    let r1 = portfolio_on_1_and_2_threads(&p, &start, &b);
     assert!(r1.evaluations <= 12_000);
     let reserve = (1.1 * polish_neighbourhood(8) as f64) as usize;
     assert!(
@@ -223,14 +231,6 @@ fn portfolio_chains_by_successive_halving() {
     assert_eq!(r1.runs.iter().filter(|r| r.method == "ils").count(), 3);
     assert!(r1.f <= shifted(&start.x));
     assert!(r1.f < 1.0, "{} {:?}", r1.f, r1.runs);
-    for t in &r1.traces {
-        assert!(
-            t.points
-                .windows(2)
-                .all(|w| w[1].0 >= w[0].0 && w[1].1 <= w[0].1),
-            "{t:?}"
-        );
-    }
 }
 
 /// A double integrator tracking a target path, one acceleration per stage on the lattice
