@@ -54,17 +54,7 @@ pub fn print_table(title: &str, rows: &[(String, String)]) {
 
 /// Prints a table with a header row; columns whose index is in `right` are right-aligned.
 pub fn print_grid(header: &[&str], rows: &[Vec<String>], right: &[usize]) {
-    let mut t = table();
-    t.set_header(header.to_vec());
-    for r in rows {
-        t.add_row(r.clone());
-    }
-    for &i in right {
-        if let Some(c) = t.column_mut(i) {
-            c.set_cell_alignment(CellAlignment::Right);
-        }
-    }
-    crate::outln!("{t}");
+    print_grid_within(header, rows, right, None);
 }
 
 /// Widest line a [`print_grid_80`] table prints.
@@ -73,9 +63,16 @@ pub const TABLE_WIDTH: u16 = 80;
 /// Like [`print_grid`], but never wider than [`TABLE_WIDTH`] characters: cells wrap (at
 /// spaces where they can) when the columns do not fit.
 pub fn print_grid_80(header: &[&str], rows: &[Vec<String>], right: &[usize]) {
+    print_grid_within(header, rows, right, Some(TABLE_WIDTH));
+}
+
+/// [`print_grid`], wrapping cells to `width` characters when it is given.
+fn print_grid_within(header: &[&str], rows: &[Vec<String>], right: &[usize], width: Option<u16>) {
     let mut t = table();
-    t.set_content_arrangement(ContentArrangement::Dynamic)
-        .set_width(TABLE_WIDTH);
+    if let Some(w) = width {
+        t.set_content_arrangement(ContentArrangement::Dynamic)
+            .set_width(w);
+    }
     t.set_header(header.to_vec());
     for r in rows {
         t.add_row(r.clone());
