@@ -1,45 +1,66 @@
-//! Great circle vs the seed's Powell from the great circle, Nojima-zaki ⇄ San Francisco, in the
-//! synthetic December 2008 weather (until the scenario/CLI layer exists).
+//! The transpacific scenario (`scenarios/transpacific.toml`: Yokohama ⇄ San Francisco, the
+//! fixed Uraga Suido leg to and from Nojima-zaki included) through the same library call as
+//! `shiproute route`, [`route::scenario::run_scenario_observed`], printed as a table: great
+//! circle vs the optimised route per case, whole voyage (leg + ocean), the leg's own share,
+//! the quasi-steady DP fuel and the seed's Powell from the great circle.
 //!
-//! `cargo run --release -p route --example transpacific [BUDGET] [DEPARTURE...]`
-//! (departures as ISO dates; default the seed's 6, 9, 22, 25 December 2008, both directions).
+//! `cargo run --release -p route --example transpacific -- [--quick] [BUDGET] [DEPARTURE...]`
+//!
+//! `--quick` is the CLI's `--quick` (the scenario's quick budget, a lattice twice as coarse,
+//! twice the time step: about 13 s on 2 busy cores); BUDGET replaces the voyage simulations per
+//! Powell run (`search.max_evals`, or `search.quick_max_evals` with `--quick`); departures are
+//! ISO dates or times (default the scenario's 6, 9, 22, 25 December 2008, both directions).
 
-use route::optimize::{optimize_route, RouteSearch};
-use route::voyage::{Autopilot, VoyageSettings};
-use route::Lattice;
-use shipdyn::units::{h_to_s, kg_to_t, s_to_h, KG_PER_T, M_PER_NM, S_PER_H};
-use shipdyn::Ship;
+use std::path::Path;
+use std::sync::Mutex;
 use std::time::Instant;
-use waterway::ocean::METRES_PER_NM;
-use waterway::LatLon;
+
+use route::scenario::{load, run_scenario_observed, scenario_weather, CaseReport};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let mut args = std::env::args().skip(1);
-    let budget: usize = args.next().map(|a| a.parse()).transpose()?.unwrap_or(100);
-    let mut departures: Vec<String> = args.collect();
-    if departures.is_empty() {
-        departures = ["2008-12-06", "2008-12-09", "2008-12-22", "2008-12-25"]
-            .map(String::from)
-            .to_vec();
+    let mut quick = false;
+    let mut budget = None;
+    let mut departures = Vec::new();
+    for a in std::env::args().skip(1) {
+        if a == "--quick" {
+            quick = true;
+        } else if budget.is_none() && departures.is_empty() && a.parse::<usize>().is_ok() {
+            budget = Some(a.parse::<usize>()?);
+        } else {
+            departures.push(a);
+        }
     }
-    let ship = Ship::load("container300", "full")?;
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/transpacific.toml");
+    let mut s = load(&file)?;
+    if let Some(b) = budget {
+        if b == 0 {
+            return Err("BUDGET must be at least 1".into());
+        }
+        s.search.max_evals = b;
+        s.search.quick_max_evals = b;
+    }
+    if !departures.is_empty() {
+        s.voyage.departures_utc = departures;
+    }
     let t = Instant::now();
-    let field = weather::synth::SynthSpec::december_2008().build()?;
+    let field = scenario_weather(&s)?;
     println!(
-        "synthetic field built in {:.2} s",
+        "{} built in {:.2} s",
+        route::scenario::weather_origin(&s),
         t.elapsed().as_secs_f64()
     );
-    let nojima = LatLon::new(34.80, 140.10);
-    let sf = LatLon::new(37.75, -122.6917);
-    let u = 25.0 * M_PER_NM / S_PER_H;
-    let n = shipdyn::propulsion::rps_for_speed(&ship, u, &Default::default(), 0.0)?;
-    let search = RouteSearch {
-        max_evals: budget,
-        ..RouteSearch::default()
+    let walls = Mutex::new(Vec::new());
+    let done = |i: usize, _: &CaseReport, wall: f64| {
+        if let Ok(mut w) = walls.lock() {
+            w.push((i, wall));
+        }
     };
+    let report = run_scenario_observed(&s, &field, None, quick, &done)?;
+    let walls = walls.into_inner().unwrap_or_default();
+    let wall_of = |i: usize| walls.iter().find(|w| w.0 == i).map_or(f64::NAN, |w| w.1);
     println!(
-        "{:<12} {:<4} {:>9} {:>9} {:>8} {:>9} {:>9} {:>8} {:>7} {:>6} {:>5} {:>7}",
-        "departure",
+        "{:<22} {:<8} {:>7} {:>7} {:>6} {:>7} {:>7} {:>6} {:>6} {:>6} {:>6} {:>5} {:>6} {:>6}",
+        "case",
         "dir",
         "GC t",
         "GC nm",
@@ -49,76 +70,38 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "opt h",
         "save t",
         "save%",
+        "leg t",
+        "leg h",
         "evals",
         "wall s"
     );
-    for d in &departures {
-        let departure = weather::time::parse_iso(d, "departure")?;
-        for (dir, a, b) in [("E", nojima, sf), ("W", sf, nojima)] {
-            let settings = VoyageSettings {
-                departure,
-                dt: 10.0,
-                n,
-                autopilot: Autopilot::default(),
-                max_duration: h_to_s(300.0),
-                record_every: 0,
-            };
-            let t = Instant::now();
-            let dp = route::time_dependent_dp(
-                &ship,
-                Some(&field),
-                a,
-                b,
-                departure,
-                n,
-                &Lattice::default(),
-                None,
-                None,
-            )?;
-            let dp_wall = t.elapsed().as_secs_f64();
-            let t = Instant::now();
-            let res = optimize_route(
-                &ship,
-                Some(&field),
-                a,
-                b,
-                u,
-                &settings,
-                &search,
-                &Lattice::default(),
-            )?;
-            let wall = t.elapsed().as_secs_f64();
-            let gc = &res.great_circle;
-            let o = &res.optimized;
-            println!(
-                "  DP {:.1} t quasi-steady, {} edges in {:.2} s; DP fit {:?}; seed Powell {:.1} t {:?}",
-                kg_to_t(dp.fuel),
-                dp.edges,
-                dp_wall,
-                res.dp_fit_nm.iter().map(|x| x.round()).collect::<Vec<_>>(),
-                kg_to_t(res.seed_powell.voyage.fuel),
-                res.seed_powell.offsets_nm.iter().map(|x| x.round()).collect::<Vec<_>>(),
-            );
-            let gc_wall = 0.0;
-            let save = kg_to_t(gc.fuel - o.voyage.fuel);
-            println!(
-                "{:<12} {:<4} {:>9.1} {:>9.1} {:>8.2} {:>9.1} {:>9.1} {:>8.2} {:>7.1} {:>6.2} {:>5} {:>7.1}   ({:.0}; offsets {:?})",
-                d,
-                dir,
-                kg_to_t(gc.fuel),
-                gc.distance / METRES_PER_NM,
-                s_to_h(gc.duration),
-                kg_to_t(o.voyage.fuel),
-                o.voyage.distance / METRES_PER_NM,
-                s_to_h(o.voyage.duration),
-                save,
-                100.0 * save * KG_PER_T / gc.fuel,
-                o.evaluations,
-                wall,
-                gc_wall,
-                o.offsets_nm.iter().map(|x| x.round()).collect::<Vec<_>>()
-            );
-        }
+    for (i, c) in report.cases.iter().enumerate() {
+        let (gc, o) = (&c.great_circle, &c.optimized);
+        let leg = o.fixed_leg.as_ref();
+        println!(
+            "{:<22} {:<8} {:>7.1} {:>7.1} {:>6.2} {:>7.1} {:>7.1} {:>6.2} {:>6.1} {:>6.2} {:>6.1} {:>5.2} {:>6} {:>6.1}",
+            c.departure_utc,
+            c.direction,
+            gc.fuel_t,
+            gc.distance_nm,
+            gc.time_h,
+            o.fuel_t,
+            o.distance_nm,
+            o.time_h,
+            c.saving_t,
+            c.saving_pct,
+            leg.map_or(0.0, |l| l.fuel_t),
+            leg.map_or(0.0, |l| l.time_h),
+            c.evaluations,
+            wall_of(i),
+        );
+        println!(
+            "  DP {:.1} t quasi-steady (ocean leg); seed Powell {:.1} t; offsets {:?} nm{}",
+            c.dp_fuel_t,
+            c.seed_powell.fuel_t,
+            o.offsets_nm.iter().map(|x| x.round()).collect::<Vec<_>>(),
+            if o.feasible { "" } else { "; INFEASIBLE" },
+        );
     }
     Ok(())
 }
