@@ -270,6 +270,14 @@ pub struct IlsSettings {
     /// The descent takes the first improving move of a variable instead of the best one
     /// (moves evaluated one at a time). Default `false`.
     pub first_improvement: bool,
+    /// Restart on stall (0: never): after this many evaluations without a new best point of
+    /// the current *episode*, the chain starts a new episode from its best point with a third
+    /// of the variables redrawn at random; within an episode it returns to the episode's best
+    /// point after `restart_after` idle kicks. Default `0`.
+    pub stall_evals: usize,
+    /// Relinking rounds ([`Portfolio::elite_size`]) use one-point crossover at every stage
+    /// boundary instead of the greedy path. Default `false`.
+    pub crossover: bool,
 }
 
 impl Default for IlsSettings {
@@ -279,6 +287,8 @@ impl Default for IlsSettings {
             restart_after: 30,
             shift_kicks: false,
             first_improvement: false,
+            stall_evals: 0,
+            crossover: false,
         }
     }
 }
@@ -389,8 +399,147 @@ struct Chain<'a, F> {
     xb: Vec<i64>,
     fb: f64,
     since: usize,
+    /// Best point of the current episode (the restart point of the chain; equal to the best
+    /// point while [`IlsSettings::stall_evals`] is 0) and the evaluation count when it last
+    /// improved.
+    ex: Vec<i64>,
+    fex: f64,
+    ex_at: usize,
     descended: bool,
     active: Vec<bool>,
+    /// The distinct local optima this chain reached (see [`Elite`]); capacity 0: none kept.
+    elite: Elite,
+}
+
+/// An elite pool: at most `cap` points, the best ones found, pairwise at least `dmin`
+/// variables apart (a newcomer closer than that to a member replaces it only if better).
+#[derive(Debug, Clone, Default)]
+struct Elite {
+    cap: usize,
+    dmin: usize,
+    members: Vec<(Vec<i64>, f64)>,
+}
+
+fn hamming(a: &[i64], b: &[i64]) -> usize {
+    a.iter().zip(b).filter(|(p, q)| p != q).count()
+}
+
+impl Elite {
+    fn new(cap: usize, dmin: usize) -> Self {
+        Elite {
+            cap,
+            dmin: dmin.max(1),
+            members: Vec::new(),
+        }
+    }
+
+    /// Offers `x` with cost `f`; keeps the members sorted by cost (ties: first come).
+    fn offer(&mut self, x: &[i64], f: f64) {
+        if self.cap == 0 || !f.is_finite() {
+            return;
+        }
+        let near: Vec<usize> = (0..self.members.len())
+            .filter(|&i| hamming(&self.members[i].0, x) < self.dmin)
+            .collect();
+        if !near.is_empty() {
+            // Better than every close member: it replaces them.
+            if near.iter().all(|&i| f < self.members[i].1) {
+                for &i in near.iter().rev() {
+                    self.members.remove(i);
+                }
+            } else {
+                return;
+            }
+        } else if self.members.len() >= self.cap {
+            if f < self.members[self.members.len() - 1].1 {
+                self.members.pop();
+            } else {
+                return;
+            }
+        }
+        let at = self.members.partition_point(|m| m.1 <= f);
+        self.members.insert(at, (x.to_vec(), f));
+    }
+}
+
+/// One-point crossover at every stage boundary: the children `a[..k] ++ b[k..]` for
+/// `k = 1..n` that differ from both parents (one batch). For a staged problem the state
+/// after stage `k` depends on the prefix alone, so a child follows `a` exactly up to the cut.
+/// Returns the best child (`None` if there is none or the budget ran out).
+fn crossover_scan<F>(
+    ev: &mut Evaluator<'_, F>,
+    grid: &Grid,
+    a: &[i64],
+    b: &[i64],
+) -> Option<(Vec<i64>, f64)>
+where
+    F: Fn(&[f64]) -> f64 + Sync,
+{
+    let n = a.len();
+    let mut kids: Vec<Vec<i64>> = Vec::new();
+    for k in 1..n {
+        let mut y = a[..k].to_vec();
+        y.extend_from_slice(&b[k..]);
+        if y != a && y != b && kids.last() != Some(&y) {
+            kids.push(y);
+        }
+    }
+    if kids.is_empty() {
+        return None;
+    }
+    let pts: Vec<Vec<f64>> = kids.iter().map(|y| grid.real(y)).collect();
+    let vals = ev.eval_batch(&pts).ok()?;
+    let mut k = 0;
+    for (j, &v) in vals.iter().enumerate() {
+        if v < vals[k] {
+            k = j;
+        }
+    }
+    Some((kids.swap_remove(k), vals[k]))
+}
+
+/// Greedy path relinking from `a` towards the guide `b`: at each step every variable where
+/// the current point still differs from `b` is tried with `b`'s value (one batch), and the
+/// best of them is taken; the walk stops one step short of `b`. Returns the best point of the
+/// walk (`None` if `a` and `b` differ in fewer than 2 variables or the budget ran out before
+/// one step).
+fn relink_path<F>(
+    ev: &mut Evaluator<'_, F>,
+    grid: &Grid,
+    a: &[i64],
+    b: &[i64],
+) -> Option<(Vec<i64>, f64)>
+where
+    F: Fn(&[f64]) -> f64 + Sync,
+{
+    let mut x = a.to_vec();
+    let mut diff: Vec<usize> = (0..a.len()).filter(|&i| a[i] != b[i]).collect();
+    let mut best: Option<(Vec<i64>, f64)> = None;
+    while diff.len() > 1 {
+        let cand: Vec<Vec<f64>> = diff
+            .iter()
+            .map(|&i| {
+                let mut y = x.clone();
+                y[i] = b[i];
+                grid.real(&y)
+            })
+            .collect();
+        let Ok(vals) = ev.eval_batch(&cand) else {
+            break;
+        };
+        let mut k = 0;
+        for (j, &v) in vals.iter().enumerate() {
+            if v < vals[k] {
+                k = j;
+            }
+        }
+        x[diff[k]] = b[diff[k]];
+        diff.remove(k);
+        if best.as_ref().is_none_or(|(_, bf)| vals[k] < *bf) {
+            best = Some((x.clone(), vals[k]));
+        }
+    }
+    best
 }
 
 impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
@@ -401,13 +550,70 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             ev: Evaluator::new(f, 0, parallel, true),
             rng,
             xb: x0.clone(),
+            ex: x0.clone(),
+            fex: f0.unwrap_or(f64::INFINITY),
+            ex_at: 0,
             x: x0,
             fx: f0.unwrap_or(f64::NAN),
             fb: f0.unwrap_or(f64::INFINITY),
             since: 0,
             descended: false,
             active: vec![true; n],
+            elite: Elite::default(),
         }
+    }
+
+    /// One round of path relinking between the chain's best point and every member of its
+    /// elite pool, in both directions, for up to `evals` more evaluations (what is left goes to
+    /// the next [`Chain::advance`]). The best point of each walk is descended (all variables
+    /// active) and offered to the pool; a point better than the chain's best becomes its
+    /// current and best point.
+    fn relink(&mut self, grid: &Grid, s: &IlsSettings, evals: usize) {
+        self.ev.max_evals += evals;
+        let anchor = self.xb.clone();
+        let guides: Vec<Vec<i64>> = self
+            .elite
+            .members
+            .iter()
+            .filter(|m| hamming(&m.0, &anchor) >= 2)
+            .map(|m| m.0.clone())
+            .collect();
+        for g in &guides {
+            for (a, b) in [(&anchor, g), (g, &anchor)] {
+                if self.ev.remaining() == 0 {
+                    break;
+                }
+                let walk = if s.crossover {
+                    crossover_scan(&mut self.ev, grid, a, b)
+                } else {
+                    relink_path(&mut self.ev, grid, a, b)
+                };
+                let Some((mut y, mut fy)) = walk else {
+                    continue;
+                };
+                self.active.iter_mut().for_each(|v| *v = true);
+                let _ = dl_descent(
+                    &mut self.ev,
+                    grid,
+                    &mut y,
+                    &mut fy,
+                    &mut self.active,
+                    s.first_improvement,
+                );
+                self.elite.offer(&y, fy);
+                if fy < self.fb {
+                    self.xb = y.clone();
+                    self.fb = fy;
+                    self.ex = y.clone();
+                    self.fex = fy;
+                    self.ex_at = self.ev.evals;
+                    self.x = y;
+                    self.fx = fy;
+                    self.since = 0;
+                }
+            }
+        }
+        self.sync_best(grid);
     }
 
     /// Best point and cost of the chain so far.
@@ -423,6 +629,9 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             self.fb = fx;
             self.x = x.to_vec();
             self.fx = fx;
+            self.ex = x.to_vec();
+            self.fex = fx;
+            self.ex_at = self.ev.evals;
             self.since = 0;
         }
     }
@@ -435,6 +644,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                 Ok(v) => {
                     self.fx = v;
                     self.fb = v;
+                    self.fex = v;
                 }
                 Err(Exhausted) => return,
             }
@@ -453,17 +663,21 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                 self.xb = self.x.clone();
                 self.fb = self.fx;
             }
+            if self.fx < self.fex {
+                self.ex = self.x.clone();
+                self.fex = self.fx;
+                self.ex_at = self.ev.evals;
+            }
             if ok.is_none() {
                 self.sync_best(grid);
                 return;
             }
         }
-        let active = &mut self.active;
-        let rng = &mut self.rng;
         while self.ev.remaining() > 0 {
             let mut y = self.x.clone();
+            let active = &mut self.active;
             active.iter_mut().for_each(|a| *a = false);
-            kick(rng, grid, s, &mut y, active);
+            kick(&mut self.rng, grid, s, &mut y, active);
             if y == self.x {
                 continue;
             }
@@ -479,9 +693,17 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                 s.first_improvement,
             )
             .is_none();
+            if !done {
+                self.elite.offer(&y, fy);
+            }
             if fy < self.fb {
                 self.xb = y.clone();
                 self.fb = fy;
+            }
+            if fy < self.fex {
+                self.ex = y.clone();
+                self.fex = fy;
+                self.ex_at = self.ev.evals;
                 self.since = 0;
             } else {
                 self.since += 1;
@@ -496,15 +718,58 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                 self.fx = fy;
             }
             if self.since >= s.restart_after {
-                self.x = self.xb.clone();
-                self.fx = self.fb;
+                self.x = self.ex.clone();
+                self.fx = self.fex;
                 self.since = 0;
             }
             if done {
                 break;
             }
+            if s.stall_evals > 0
+                && self.ev.evals - self.ex_at >= s.stall_evals
+                && self.new_episode(grid, s).is_none()
+            {
+                break;
+            }
         }
         self.sync_best(grid);
+    }
+
+    /// Ends a stalled episode: its best point goes to the elite pool and the chain restarts
+    /// from the best point with `max(2, n/3)` random variables redrawn uniformly, descended
+    /// (all variables active). `None` when the budget ran out.
+    fn new_episode(&mut self, grid: &Grid, s: &IlsSettings) -> Option<()> {
+        self.elite.offer(&self.ex, self.fex);
+        let n = self.x.len();
+        let mut y = self.xb.clone();
+        let mut idx: Vec<usize> = (0..n).collect();
+        for t in 0..(n / 3).max(2).min(n) {
+            let j = t + self.rng.below(n - t);
+            idx.swap(t, j);
+            let i = idx[t];
+            y[i] = self.rng.int_in(grid.lo[i], grid.hi[i]);
+        }
+        self.active.iter_mut().for_each(|a| *a = true);
+        let mut fy = self.ev.eval(&grid.real(&y)).ok()?;
+        let r = dl_descent(
+            &mut self.ev,
+            grid,
+            &mut y,
+            &mut fy,
+            &mut self.active,
+            s.first_improvement,
+        );
+        if fy < self.fb {
+            self.xb = y.clone();
+            self.fb = fy;
+        }
+        self.ex = y.clone();
+        self.fex = fy;
+        self.ex_at = self.ev.evals;
+        self.x = y;
+        self.fx = fy;
+        self.since = 0;
+        r
     }
 
     /// Takes the evaluator's best point if a cut-short descent found a better one.
@@ -513,6 +778,11 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
         if bf < self.fb {
             self.xb = grid.nearest(bx);
             self.fb = bf;
+        }
+        if self.fb < self.fex {
+            self.ex = self.xb.clone();
+            self.fex = self.fb;
+            self.ex_at = self.ev.evals;
         }
     }
 }
@@ -700,6 +970,17 @@ pub struct Portfolio {
     pub polish_reserve: f64,
     /// Acceptance of the iterated-local-search chains.
     pub ils: IlsSettings,
+    /// Elite pool of each chain for path relinking (0: no relinking). A chain keeps the best
+    /// `elite_size` distinct local optima it reached (and the phase-0/1 points), pairwise at
+    /// least `max(2, n/6)` variables apart. Default `0`.
+    pub elite_size: usize,
+    /// Relinking rounds per chain: its budget is cut into this many pieces, each an ILS
+    /// advance followed by a relinking round (best point ↔ every elite member, both
+    /// directions, each walk's best point descended). Default `4`.
+    pub relink_rounds: usize,
+    /// Share of each piece held for its relinking round, in `[0, 1]`; what a round leaves
+    /// goes on to the chain. Default `0.2`.
+    pub relink_fraction: f64,
     /// Evaluate batches concurrently. Default `true`.
     pub parallel: bool,
 }
@@ -719,6 +1000,9 @@ impl Default for Portfolio {
             beam_max_width: 64,
             polish_reserve: 1.1,
             ils: IlsSettings::default(),
+            elite_size: 0,
+            relink_rounds: 4,
+            relink_fraction: 0.2,
             parallel: true,
         }
     }
@@ -839,6 +1123,13 @@ impl Portfolio {
                 "must lie in [0, 1]",
             ));
         }
+        if !(0.0..=1.0).contains(&self.relink_fraction) {
+            return Err(Error::invalid(
+                "relink_fraction",
+                self.relink_fraction,
+                "must lie in [0, 1]",
+            ));
+        }
         let grid = Grid::new(bounds, self.lattice)?;
         let k = self.hj_initial_step / self.lattice;
         if !(k >= 1.0 && (k - k.round()).abs() < 1e-9) {
@@ -953,13 +1244,18 @@ impl Portfolio {
             .iter()
             .enumerate()
             .map(|(c, &i)| {
-                Chain::new(
+                let mut ch = Chain::new(
                     f,
                     self.parallel,
                     Rng::for_task(self.seed, (tasks1 + c) as u64),
                     out1[i].idx.clone(),
                     Some(out1[i].run.f),
-                )
+                );
+                ch.elite = Elite::new(self.elite_size, (n / 6).max(2));
+                for &j in &order {
+                    ch.elite.offer(&out1[j].idx, out1[j].run.f);
+                }
+                ch
             })
             .collect();
         let left2 = self.max_evals.saturating_sub(used1 + reserve);
@@ -978,12 +1274,11 @@ impl Portfolio {
             if share == 0 {
                 break;
             }
-            let ils = &self.ils;
             chains
                 .par_iter_mut()
                 .enumerate()
                 .filter(|(c, _)| alive.contains(c))
-                .for_each(|(_, ch)| ch.advance(grid, ils, share));
+                .for_each(|(_, ch)| self.advance_chain(ch, grid, share));
             spent2 = chains.iter().map(|c| c.ev.evals).sum();
             alive.sort_by(|&a, &b| chains[a].fb.total_cmp(&chains[b].fb).then(a.cmp(&b)));
             alive.truncate(alive.len().div_ceil(2));
@@ -1124,6 +1419,29 @@ impl Portfolio {
             runs_within_1pct,
             traces,
         })
+    }
+}
+
+impl Portfolio {
+    /// Advances `ch` by `evals`: one ILS advance, or with an elite pool `relink_rounds`
+    /// pieces of ILS advance and relinking round.
+    fn advance_chain<F>(&self, ch: &mut Chain<'_, F>, grid: &Grid, evals: usize)
+    where
+        F: Fn(&[f64]) -> f64 + Sync,
+    {
+        if self.elite_size == 0 || self.relink_rounds == 0 {
+            ch.advance(grid, &self.ils, evals);
+            return;
+        }
+        let r = self.relink_rounds;
+        let mut given = 0usize;
+        for k in 0..r {
+            let piece = evals * (k + 1) / r - given;
+            given += piece;
+            let rl = (piece as f64 * self.relink_fraction) as usize;
+            ch.advance(grid, &self.ils, piece - rl);
+            ch.relink(grid, &self.ils, rl);
+        }
     }
 }
 

@@ -58,7 +58,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "restart" => pf.ils.restart_after = v.parse()?,
             "shift" => pf.ils.shift_kicks = v == "1",
             "first" => pf.ils.first_improvement = v == "1",
+            "stall" => pf.ils.stall_evals = v.parse()?,
+            "crossover" => pf.ils.crossover = v == "1",
             "reserve" => pf.polish_reserve = v.parse()?,
+            "elite" => pf.elite_size = v.parse()?,
+            "relink_rounds" => pf.relink_rounds = v.parse()?,
+            "relink_frac" => pf.relink_fraction = v.parse()?,
             "verbose" => verbose = v == "1",
             "record" => record = Some(v.to_string()),
             _ => return Err(format!("unknown key {k}").into()),
@@ -172,6 +177,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
                 if verbose {
                     println!("    {line}");
+                    for t in &r.traces {
+                        let pts: Vec<String> = t
+                            .points
+                            .iter()
+                            .map(|(e, v)| format!("{e}:{v:.0}"))
+                            .collect();
+                        println!("    trace {} {}", t.method, pts.join(" "));
+                    }
                 }
                 let deg: Vec<i64> =
                     r.x.iter()
