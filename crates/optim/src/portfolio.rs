@@ -278,6 +278,10 @@ pub struct IlsSettings {
     /// Relinking rounds ([`Portfolio::elite_size`]) use one-point crossover at every stage
     /// boundary instead of the greedy path. Default `false`.
     pub crossover: bool,
+    /// On each return to the episode's best point, once per point: the wide neighbourhood
+    /// (every variable to every value more than one spacing away), best improvement,
+    /// descended. Default `false`.
+    pub wide_moves: bool,
 }
 
 impl Default for IlsSettings {
@@ -289,6 +293,7 @@ impl Default for IlsSettings {
             first_improvement: false,
             stall_evals: 0,
             crossover: false,
+            wide_moves: false,
         }
     }
 }
@@ -405,6 +410,8 @@ struct Chain<'a, F> {
     ex: Vec<i64>,
     fex: f64,
     ex_at: usize,
+    /// The last point whose wide neighbourhood was evaluated.
+    wide_checked: Vec<i64>,
     descended: bool,
     active: Vec<bool>,
     /// The distinct local optima this chain reached (see [`Elite`]); capacity 0: none kept.
@@ -553,6 +560,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             ex: x0.clone(),
             fex: f0.unwrap_or(f64::INFINITY),
             ex_at: 0,
+            wide_checked: Vec::new(),
             x: x0,
             fx: f0.unwrap_or(f64::NAN),
             fb: f0.unwrap_or(f64::INFINITY),
@@ -721,6 +729,9 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                 self.x = self.ex.clone();
                 self.fx = self.fex;
                 self.since = 0;
+                if s.wide_moves && self.wide_checked != self.ex && self.wide(grid, s).is_none() {
+                    break;
+                }
             }
             if done {
                 break;
@@ -733,6 +744,60 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             }
         }
         self.sync_best(grid);
+    }
+
+    /// The wide neighbourhood of the episode's best point: every variable set to every other
+    /// value of its range (one batch); the best improving move is taken, descended from the
+    /// moved variable and its neighbours, and becomes the current and episode-best point.
+    /// `None` when the budget ran out.
+    fn wide(&mut self, grid: &Grid, s: &IlsSettings) -> Option<()> {
+        self.wide_checked = self.ex.clone();
+        let n = self.ex.len();
+        let mut cand: Vec<(usize, Vec<i64>)> = Vec::new();
+        for i in 0..n {
+            for v in grid.lo[i]..=grid.hi[i] {
+                if (v - self.ex[i]).abs() > 1 {
+                    let mut y = self.ex.clone();
+                    y[i] = v;
+                    cand.push((i, y));
+                }
+            }
+        }
+        let pts: Vec<Vec<f64>> = cand.iter().map(|(_, y)| grid.real(y)).collect();
+        let vals = self.ev.eval_batch(&pts).ok()?;
+        let mut best: Option<usize> = None;
+        for (k, &v) in vals.iter().enumerate() {
+            if v < best.map_or(self.fex, |b| vals[b]) {
+                best = Some(k);
+            }
+        }
+        let Some(b) = best else { return Some(()) };
+        let (i, mut y) = cand.swap_remove(b);
+        let mut fy = vals[b];
+        self.active.iter_mut().for_each(|a| *a = false);
+        for a in self.active.iter_mut().take((i + 2).min(n)).skip(i.saturating_sub(1)) {
+            *a = true;
+        }
+        let r = dl_descent(
+            &mut self.ev,
+            grid,
+            &mut y,
+            &mut fy,
+            &mut self.active,
+            s.first_improvement,
+        );
+        if fy < self.fb {
+            self.xb = y.clone();
+            self.fb = fy;
+        }
+        if fy < self.fex {
+            self.ex = y.clone();
+            self.fex = fy;
+            self.ex_at = self.ev.evals;
+        }
+        self.x = y;
+        self.fx = fy;
+        r
     }
 
     /// Ends a stalled episode: its best point goes to the elite pool and the chain restarts

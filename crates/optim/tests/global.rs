@@ -233,6 +233,79 @@ fn portfolio_chains_by_successive_halving() {
     assert!(r1.f < 1.0, "{} {:?}", r1.f, r1.runs);
 }
 
+/// The elite pool with path relinking or stage-boundary crossover rounds, restarts on stall
+/// and the wide neighbourhood: every combination is bit-identical for 1 and 2 threads, stays
+/// within budget, is never worse than its start, changes the search (not a no-op) and still
+/// reaches the optimum of the shifted Rastrigin function; a relink fraction outside [0, 1]
+/// is refused.
+#[test]
+fn portfolio_relinking_crossover_stall_and_wide_moves() {
+    let (b, _) = grid();
+    let start = Start {
+        label: "far".into(),
+        x: vec![-4.0; 8],
+    };
+    let base = Portfolio {
+        max_evals: 8_000,
+        seed: 9,
+        lattice: 0.25,
+        hj_initial_step: 0.5,
+        ..Portfolio::default()
+    };
+    let plain = Portfolio {
+        max_evals: 2_500,
+        ..base.clone()
+    }
+    .minimize(shifted, std::slice::from_ref(&start), &b)
+    .unwrap();
+    assert!(plain.f > 0.0, "{}", plain.f);
+    let variants = [
+        (6, false, 0, false),
+        (6, true, 0, false),
+        (4, true, 1_500, false),
+        (0, false, 300, true),
+        (8, false, 800, true),
+    ];
+    for (elite, crossover, stall, wide) in variants {
+        let p = Portfolio {
+            elite_size: elite,
+            relink_rounds: 3,
+            relink_fraction: 0.3,
+            ils: IlsSettings {
+                crossover,
+                stall_evals: stall,
+                wide_moves: wide,
+                restart_after: 10,
+                ..IlsSettings::default()
+            },
+            ..base.clone()
+        };
+        let what = format!("elite {elite} crossover {crossover} stall {stall} wide {wide}");
+        let r1 = pool(1, || p.minimize(shifted, std::slice::from_ref(&start), &b)).unwrap();
+        let r2 = pool(2, || p.minimize(shifted, std::slice::from_ref(&start), &b)).unwrap();
+        assert_eq!(r1, r2, "{what}");
+        assert!(r1.evaluations <= 8_000, "{what}: {}", r1.evaluations);
+        assert!(r1.f <= shifted(&start.x), "{what}");
+        assert_eq!(r1.f, shifted(&r1.x), "{what}");
+        assert!(r1.f < 1.0, "{what}: {} {:?}", r1.f, r1.runs);
+        // On a budget too short to reach the optimum the setting changes the search.
+        let short = Portfolio {
+            max_evals: 2_500,
+            ..p.clone()
+        };
+        let rs = short.minimize(shifted, std::slice::from_ref(&start), &b).unwrap();
+        assert!(rs.evaluations <= 2_500 && rs.f <= shifted(&start.x), "{what}");
+        assert_ne!(rs.runs, plain.runs, "{what} is the plain portfolio");
+    }
+    assert!(Portfolio {
+        elite_size: 4,
+        relink_fraction: 1.5,
+        ..base.clone()
+    }
+    .minimize(shifted, std::slice::from_ref(&start), &b)
+    .is_err());
+}
+
 /// A double integrator tracking a target path, one acceleration per stage on the lattice
 /// -3..=3: cost Σ_k (position_k − target_k)². Positions stay integral, so dynamic programming
 /// over (position, velocity) gives the exact optimum over all 7^14 schedules.

@@ -60,6 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "first" => pf.ils.first_improvement = v == "1",
             "stall" => pf.ils.stall_evals = v.parse()?,
             "crossover" => pf.ils.crossover = v == "1",
+            "wide" => pf.ils.wide_moves = v == "1",
             "reserve" => pf.polish_reserve = v.parse()?,
             "elite" => pf.elite_size = v.parse()?,
             "relink_rounds" => pf.relink_rounds = v.parse()?,
