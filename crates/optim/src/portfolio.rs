@@ -775,7 +775,12 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
         let (i, mut y) = cand.swap_remove(b);
         let mut fy = vals[b];
         self.active.iter_mut().for_each(|a| *a = false);
-        for a in self.active.iter_mut().take((i + 2).min(n)).skip(i.saturating_sub(1)) {
+        for a in self
+            .active
+            .iter_mut()
+            .take((i + 2).min(n))
+            .skip(i.saturating_sub(1))
+        {
             *a = true;
         }
         let r = dl_descent(
@@ -993,7 +998,9 @@ pub struct PortfolioResult {
 ///    (`polish_reserve` polish neighbourhoods, at most a third of the budget) by **successive
 ///    halving**: in each of `1 + ⌈log2 chains⌉` rounds of equal budget the chains still
 ///    running advance concurrently, then the better half of them (by best cost, ties by chain
-///    order) goes on.
+///    order) goes on. With `elite_size > 0` each chain's advance is cut into `relink_rounds`
+///    pieces, each ILS followed by a round of path relinking (or stage-boundary crossover)
+///    between the chain's best point and its elite pool.
 /// 3. **Polish** of the best point with the rest ([`LatticePolish`]): certified if the whole
 ///    neighbourhood was evaluated without improvement. While more than 1.25 reserves are left
 ///    after a certified polish, the best chain goes on from the polished point with all but

@@ -293,8 +293,13 @@ fn portfolio_relinking_crossover_stall_and_wide_moves() {
             max_evals: 2_500,
             ..p.clone()
         };
-        let rs = short.minimize(shifted, std::slice::from_ref(&start), &b).unwrap();
-        assert!(rs.evaluations <= 2_500 && rs.f <= shifted(&start.x), "{what}");
+        let rs = short
+            .minimize(shifted, std::slice::from_ref(&start), &b)
+            .unwrap();
+        assert!(
+            rs.evaluations <= 2_500 && rs.f <= shifted(&start.x),
+            "{what}"
+        );
         assert_ne!(rs.runs, plain.runs, "{what} is the plain portfolio");
     }
     assert!(Portfolio {
