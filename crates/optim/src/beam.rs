@@ -43,6 +43,27 @@ pub trait Sequential: Staged {
     /// start of stage `k`. The search rounds it to the lattice and clamps it into the bounds,
     /// so any finite value is acceptable; a NaN maps to the lower bound.
     fn base_decision(&self, cp: &Self::Checkpoint, k: usize, policy: usize) -> f64;
+
+    /// Number of state features offered to [`StateBeam`](crate::StateBeam) (0: none, the
+    /// default; the state beam then refuses the problem).
+    fn features(&self) -> usize {
+        0
+    }
+
+    /// Writes the [`features`](Self::features) state features of the checkpoint `cp` (at a
+    /// stage boundary) into `out`, each **in units of its cell**: two checkpoints of the same
+    /// stage whose features floor to the same integers are taken to have the same future, and
+    /// the state beam keeps only the cheaper. A non-finite feature drops the prefix. Default:
+    /// nothing.
+    fn state_features(&self, cp: &Self::Checkpoint, out: &mut [f64]) {
+        let _ = (cp, out);
+    }
+
+    /// The cost accumulated up to the checkpoint `cp` (additive objectives: the finished cost
+    /// of the prefix). Default: [`Staged::finish`] of `cp`.
+    fn partial_cost(&self, cp: &Self::Checkpoint) -> f64 {
+        self.finish(cp)
+    }
 }
 
 /// How the beam's extensions are completed for scoring.
@@ -386,14 +407,14 @@ fn complete<P: Sequential>(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::Bounds;
 
     /// A discrete double integrator tracking a target path: state (position, velocity), the
     /// control is an acceleration held over a stage; cost = Σ (pos − target)² + tiny effort.
-    struct Track;
-    const TARGET: [f64; 10] = [0.0, 1.0, 3.0, 4.0, 4.0, 3.0, 1.0, 0.0, 0.0, 2.0];
+    pub(crate) struct Track;
+    pub(crate) const TARGET: [f64; 10] = [0.0, 1.0, 3.0, 4.0, 4.0, 3.0, 1.0, 0.0, 0.0, 2.0];
     impl Staged for Track {
         type Checkpoint = (f64, f64, f64);
         fn stages(&self) -> usize {
@@ -417,15 +438,26 @@ mod tests {
         fn base_decision(&self, cp: &(f64, f64, f64), k: usize, _policy: usize) -> f64 {
             0.5 * (TARGET[k] - cp.0) - 0.7 * cp.1
         }
+
+        /// Position and velocity: integral on the integer lattice, so cells of 1 merge only
+        /// equal states (exact dominance).
+        fn features(&self) -> usize {
+            2
+        }
+
+        fn state_features(&self, cp: &(f64, f64, f64), out: &mut [f64]) {
+            out[0] = cp.0;
+            out[1] = cp.1;
+        }
     }
 
-    fn grid() -> Grid {
+    pub(crate) fn grid() -> Grid {
         Grid::new(&Bounds::uniform(TARGET.len(), -3.0, 3.0).unwrap(), 1.0).unwrap()
     }
 
     /// Exhaustive optimum over the 7^10 lattice by dynamic programming on (pos, vel) integer
     /// states (positions and velocities stay integral).
-    fn dp_optimum() -> f64 {
+    pub(crate) fn dp_optimum() -> f64 {
         use std::collections::HashMap;
         let mut layer: HashMap<(i64, i64), f64> = HashMap::new();
         layer.insert((0, 0), 0.0);

@@ -17,6 +17,8 @@
 //!   evaluation budget and polishes the best point;
 //! * [`BeamSearch`] — stage-wise beam search with rollout completions for [`Sequential`]
 //!   problems (staged objectives with a base policy);
+//! * [`StateBeam`] — state-bucketed beam search (approximate dynamic programming) for
+//!   [`Sequential`] problems that offer state features: the cheapest prefix per state cell;
 //! * [`StagedCache`] — prefix-state caching for objectives whose variable `k`
 //!   acts from stage `k` on (costs bit-identical to the plain evaluation);
 //! * [`rng::Rng`] — the seeded generator behind every random choice.
@@ -58,6 +60,7 @@ mod powell;
 mod result;
 pub mod rng;
 mod staged;
+mod state_beam;
 pub mod test_functions;
 
 pub use beam::{BeamResult, BeamSearch, Sequential, Tail};
@@ -74,3 +77,4 @@ pub use portfolio::{
 pub use powell::Powell;
 pub use result::{HistoryEntry, OptimResult, Termination};
 pub use staged::{CacheStats, Staged, StagedCache};
+pub use state_beam::{Ranking, StateBeam, StateBeamResult};

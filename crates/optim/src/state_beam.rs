@@ -1,0 +1,614 @@
+//! State-bucketed beam search (approximate dynamic programming) over the prefixes of a
+//! [`Sequential`] lattice problem.
+//!
+//! For a staged objective the checkpoint at the end of stage `k` (state and partial cost)
+//! depends on `x[..=k]` alone, and the cost of the remaining stages depends on the state alone.
+//! Two prefixes that reach the **same state** therefore have the same best completion, and the
+//! one with the higher partial cost can never be part of a better point: it is *dominated*.
+//! Keeping the cheapest prefix per state is Bellman's dynamic programming; it is exact when the
+//! states are few and discrete (the double integrator of the tests), and approximate when the
+//! state is continuous.
+//!
+//! [`StateBeam`] makes it approximate in two controlled ways:
+//!
+//! * **state cells**: the problem maps a checkpoint to a few features in units of a cell
+//!   ([`Sequential::state_features`]); prefixes whose features floor to the same integers
+//!   (times [`StateBeam::cell_scale`]) share a cell, and only the cheapest (ties by generation
+//!   order) is kept;
+//! * **a cap on cells**: at most `cells` cells survive each stage, ranked by a
+//!   [`Ranking`]: the partial cost alone (a truncated DP), or the cost of the prefix completed
+//!   by the incumbent's suffix or a base policy (which also offers every completed point as an
+//!   answer).
+//!
+//! Each stage extends every kept prefix by every lattice value of `x[k]`; an extension costs
+//! one stage, because the checkpoint of its parent is kept. The answer is the best complete
+//! point: a prefix of the last stage or a completion. Work is counted in stages and reported in
+//! evaluation equivalents (stages simulated / number of stages, rounded up), as for
+//! [`BeamSearch`](crate::BeamSearch), and the cap is chosen so that an upper bound of the
+//! work fits the budget ([`StateBeam::cost_estimate`]).
+//!
+//! Extensions and completions are computed concurrently into buffers indexed by candidate;
+//! bucketing, ranking and the incumbent are decided sequentially afterwards with ties broken
+//! by index, so the result is bit-identical for any number of threads. All buffers are sized
+//! in the first stages and reused: later stages allocate nothing.
+
+use rayon::prelude::*;
+
+use crate::beam::Sequential;
+use crate::eval::sanitize;
+use crate::grid::Grid;
+use crate::Error;
+
+/// How the state beam ranks the cells of a stage when more than the cap are reached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ranking {
+    /// The partial cost of the cell's prefix (no completion: a truncated DP).
+    Partial,
+    /// The cost of the prefix completed by the suffix of the best complete point so far.
+    Incumbent,
+    /// The cost of the prefix completed by base policy `p` of the problem.
+    Policy(usize),
+}
+
+/// State-bucketed beam search (see the module documentation).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateBeam {
+    /// Cells kept per stage; `0` (default): the most that fit the budget, at most `max_cells`.
+    /// A number above what fits is reduced to it.
+    pub cells: usize,
+    /// Cap of the automatic cell count. Default `4096`.
+    pub max_cells: usize,
+    /// Multiplies every cell of the problem (> 0; larger: coarser cells, more merging).
+    /// Default `1.0`.
+    pub cell_scale: f64,
+    /// Ranking of the cells under the cap. Default [`Ranking::Partial`].
+    pub ranking: Ranking,
+    /// With a completing ranking, the cells (cheapest by partial cost) completed per stage, as
+    /// a multiple of the cap (>= 1). Default `2.0`.
+    pub screen: f64,
+    /// Budget in evaluation equivalents. Default `10_000`.
+    pub max_evals: usize,
+    /// Compute extensions and completions concurrently. Default `true`.
+    pub parallel: bool,
+}
+
+impl Default for StateBeam {
+    fn default() -> Self {
+        StateBeam {
+            cells: 0,
+            max_cells: 4096,
+            cell_scale: 1.0,
+            ranking: Ranking::Partial,
+            screen: 2.0,
+            max_evals: 10_000,
+            parallel: true,
+        }
+    }
+}
+
+/// Outcome of [`StateBeam::minimize`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateBeamResult {
+    /// Best complete point (real units, on the lattice).
+    pub x: Vec<f64>,
+    /// Its cost (`+inf` if none was finite).
+    pub f: f64,
+    /// Evaluation equivalents used (`ceil(stages simulated / stages)`).
+    pub evaluations: usize,
+    /// Stages simulated.
+    pub stages_simulated: u64,
+    /// Cells kept per stage (the cap used; 0 if the budget did not allow a single one).
+    pub cells: usize,
+    /// Extensions dropped because a cheaper prefix reached the same cell.
+    pub merged: u64,
+    /// Cells dropped by the cap.
+    pub capped: u64,
+    /// `(evaluation equivalents so far, best cost so far)` after every improvement.
+    pub trace: Vec<(usize, f64)>,
+}
+
+/// One extension of a stage.
+struct Cand<C> {
+    cp: C,
+    ok: bool,
+    partial: f64,
+    score: f64,
+    screened: bool,
+}
+
+impl StateBeam {
+    fn completes(&self) -> bool {
+        self.ranking != Ranking::Partial
+    }
+
+    fn screen_count(&self, cells: usize) -> usize {
+        ((cells as f64 * self.screen.max(1.0)).ceil() as usize).max(cells)
+    }
+
+    /// Upper bound of the evaluation equivalents of a run keeping `cells` cells per stage on
+    /// `grid` with `starts` start points (each start, the policy's own point where the ranking
+    /// needs one, every extension and every completion).
+    pub fn cost_estimate(&self, grid: &Grid, cells: usize, starts: usize) -> usize {
+        let n = grid.dim() as u64;
+        if n == 0 {
+            return starts.max(1);
+        }
+        let mut stages = (starts as u64 + 1) * n;
+        let mut m = 1u64;
+        for k in 0..grid.dim() {
+            let ext = m * grid.span(k) as u64;
+            stages += ext;
+            if self.completes() && (k as u64) + 1 < n {
+                stages += ext.min(self.screen_count(cells) as u64) * (n - k as u64 - 1);
+            }
+            m = ext.min(cells as u64);
+        }
+        stages.div_ceil(n) as usize
+    }
+
+    /// The most cells per stage (at most `max`, 0 if not even one) whose
+    /// [`cost_estimate`](Self::cost_estimate) fits `budget`.
+    pub fn cells_for(&self, grid: &Grid, budget: usize, starts: usize, max: usize) -> usize {
+        if self.cost_estimate(grid, 1, starts) > budget {
+            return 0;
+        }
+        let (mut lo, mut hi) = (1usize, max.max(1));
+        while lo < hi {
+            let mid = lo + (hi - lo).div_ceil(2);
+            if self.cost_estimate(grid, mid, starts) <= budget {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        lo
+    }
+
+    /// Minimises `problem` over the lattice `grid` (one variable per stage). The `starts`
+    /// (real units, rounded to the lattice; each evaluated and counted) are the first
+    /// incumbents, so the result is never worse than the best of them.
+    ///
+    /// # Errors
+    /// [`Error::InvalidSetting`] for a zero budget, a non-positive or non-finite `cell_scale`,
+    /// a `screen` below 1, a problem without state features, a policy the problem does not
+    /// have, or a grid or start whose dimension is not the problem's number of stages.
+    pub fn minimize<P: Sequential>(
+        &self,
+        problem: &P,
+        grid: &Grid,
+        starts: &[Vec<f64>],
+    ) -> Result<StateBeamResult, Error>
+    where
+        P::Checkpoint: Sync,
+    {
+        if self.max_evals == 0 {
+            return Err(Error::invalid("max_evals", 0, "the budget must be >= 1"));
+        }
+        if !(self.cell_scale.is_finite() && self.cell_scale > 0.0) {
+            return Err(Error::invalid(
+                "cell_scale",
+                self.cell_scale,
+                "must be finite and > 0",
+            ));
+        }
+        if self.screen.is_nan() || self.screen < 1.0 {
+            return Err(Error::invalid("screen", self.screen, "must be >= 1"));
+        }
+        let nf = problem.features();
+        if nf == 0 {
+            return Err(Error::invalid(
+                "problem",
+                "0 features",
+                "the state beam needs state features (Sequential::features)",
+            ));
+        }
+        if let Ranking::Policy(p) = self.ranking {
+            if p >= problem.policies() {
+                return Err(Error::invalid(
+                    "ranking",
+                    format!("policy {p}"),
+                    format!("the problem has {} base policies", problem.policies()),
+                ));
+            }
+        }
+        let n = problem.stages();
+        if grid.dim() != n {
+            return Err(Error::invalid(
+                "grid",
+                format!("{} variables", grid.dim()),
+                format!("the problem has {n} stages"),
+            ));
+        }
+        for (i, x) in starts.iter().enumerate() {
+            if x.len() != n {
+                return Err(Error::invalid(
+                    format!("starts[{i}]"),
+                    format!("{} variables", x.len()),
+                    format!("the problem has {n} stages"),
+                ));
+            }
+        }
+        let nn = n.max(1) as u64;
+        let equiv = |s: u64| s.div_ceil(nn) as usize;
+        let h = grid.spacing;
+        let mut spent = 0u64;
+        let mut best_x: Vec<f64> = grid.real(&grid.lo);
+        let mut best_f = f64::INFINITY;
+        let mut trace = Vec::new();
+        // The starts, then (for a completing ranking without a start) the policy's own point.
+        for x in starts {
+            let x = grid.real(&grid.nearest(x));
+            let (f, s) = finish_from(problem, problem.initial(), 0, &x);
+            spent += s;
+            if f < best_f {
+                best_f = f;
+                best_x.copy_from_slice(&x);
+                trace.push((equiv(spent), f));
+            }
+        }
+        let fit = self.cells_for(grid, self.max_evals, starts.len(), self.max_cells);
+        let cells = if self.cells == 0 {
+            fit
+        } else {
+            self.cells.min(fit)
+        };
+        let mut result = StateBeamResult {
+            x: Vec::new(),
+            f: f64::INFINITY,
+            evaluations: 0,
+            stages_simulated: 0,
+            cells,
+            merged: 0,
+            capped: 0,
+            trace: Vec::new(),
+        };
+        if cells > 0 && n > 0 {
+            let need_inc = self.completes() && best_f == f64::INFINITY;
+            if need_inc || matches!(self.ranking, Ranking::Policy(_)) {
+                let p = match self.ranking {
+                    Ranking::Policy(p) => p,
+                    _ => 0,
+                };
+                let mut x = vec![0.0; n];
+                let (f, s) = rollout(problem, grid, problem.initial(), 0, p, &mut x);
+                spent += s;
+                if f < best_f {
+                    best_f = f;
+                    best_x.copy_from_slice(&x);
+                    trace.push((equiv(spent), f));
+                }
+            }
+            let vmax = (0..n).map(|k| grid.span(k) as usize).max().unwrap_or(1);
+            let cap = cells * vmax;
+            // Members of the current stage: prefixes (rows of n reals) and checkpoints.
+            let mut mem_x = vec![0.0; n];
+            let mut mem_cp = vec![problem.initial()];
+            let mut next_x: Vec<f64> = Vec::with_capacity(cells * n);
+            let mut next_cp: Vec<P::Checkpoint> = Vec::with_capacity(cells);
+            let mut cands: Vec<Cand<P::Checkpoint>> = Vec::with_capacity(cap);
+            let mut cand_x: Vec<f64> = Vec::with_capacity(cap * n);
+            let mut keys: Vec<i64> = Vec::with_capacity(cap * nf);
+            let mut feats: Vec<f64> = Vec::with_capacity(cap * nf);
+            let mut order: Vec<usize> = Vec::with_capacity(cap);
+            let mut reps: Vec<usize> = Vec::with_capacity(cap);
+            let scale = self.cell_scale;
+            for k in 0..n {
+                let lo = grid.lo[k];
+                let vals = grid.span(k) as usize;
+                let m = mem_cp.len();
+                let count = m * vals;
+                // Grow the buffers to this stage's extensions (only in the first stages).
+                while cands.len() < count {
+                    cands.push(Cand {
+                        cp: problem.initial(),
+                        ok: false,
+                        partial: f64::INFINITY,
+                        score: f64::INFINITY,
+                        screened: false,
+                    });
+                }
+                if cand_x.len() < count * n {
+                    cand_x.resize(count * n, 0.0);
+                }
+                if keys.len() < count * nf {
+                    keys.resize(count * nf, 0);
+                    feats.resize(count * nf, 0.0);
+                }
+                // 1. Extend every member by every value.
+                let extend = |(i, ((c, x), (f, key))): (
+                    usize,
+                    (
+                        (&mut Cand<P::Checkpoint>, &mut [f64]),
+                        (&mut [f64], &mut [i64]),
+                    ),
+                )| {
+                    let parent = i / vals;
+                    x[..k].copy_from_slice(&mem_x[parent * n..parent * n + k]);
+                    x[k] = (lo + (i % vals) as i64) as f64 * h;
+                    c.cp.clone_from(&mem_cp[parent]);
+                    c.screened = false;
+                    c.score = f64::INFINITY;
+                    c.ok = problem.advance(&mut c.cp, k, x);
+                    c.partial = if c.ok {
+                        if k + 1 == n {
+                            sanitize(problem.finish(&c.cp))
+                        } else {
+                            sanitize(problem.partial_cost(&c.cp))
+                        }
+                    } else {
+                        f64::INFINITY
+                    };
+                    if c.ok {
+                        problem.state_features(&c.cp, f);
+                        for (q, &v) in key.iter_mut().zip(f.iter()) {
+                            let z = (v / scale).floor();
+                            if z.is_finite() && z.abs() < 9e15 {
+                                *q = z as i64;
+                            } else {
+                                c.ok = false;
+                            }
+                        }
+                        c.ok &= c.partial.is_finite();
+                    }
+                };
+                let it_c = &mut cands[..count];
+                let it_x = &mut cand_x[..count * n];
+                let it_f = &mut feats[..count * nf];
+                let it_k = &mut keys[..count * nf];
+                if self.parallel && count > 1 {
+                    it_c.par_iter_mut()
+                        .zip(it_x.par_chunks_mut(n))
+                        .zip(it_f.par_chunks_mut(nf).zip(it_k.par_chunks_mut(nf)))
+                        .enumerate()
+                        .for_each(extend);
+                } else {
+                    it_c.iter_mut()
+                        .zip(it_x.chunks_mut(n))
+                        .zip(it_f.chunks_mut(nf).zip(it_k.chunks_mut(nf)))
+                        .enumerate()
+                        .for_each(extend);
+                }
+                spent += count as u64;
+                // 2. One prefix per cell: the cheapest (ties by index).
+                order.clear();
+                order.extend((0..count).filter(|&i| cands[i].ok));
+                let key = |i: usize| &keys[i * nf..(i + 1) * nf];
+                order.sort_unstable_by(|&a, &b| {
+                    key(a)
+                        .cmp(key(b))
+                        .then(cands[a].partial.total_cmp(&cands[b].partial))
+                        .then(a.cmp(&b))
+                });
+                reps.clear();
+                for (j, &i) in order.iter().enumerate() {
+                    if j == 0 || key(order[j - 1]) != key(i) {
+                        reps.push(i);
+                    }
+                }
+                result.merged += (order.len() - reps.len()) as u64;
+                if reps.is_empty() {
+                    break;
+                }
+                // By partial cost (ties by index).
+                reps.sort_unstable_by(|&a, &b| {
+                    cands[a].partial.total_cmp(&cands[b].partial).then(a.cmp(&b))
+                });
+                if k + 1 == n {
+                    // Complete points: the cheapest is the answer of the last stage.
+                    let i = reps[0];
+                    if cands[i].partial < best_f {
+                        best_f = cands[i].partial;
+                        best_x.copy_from_slice(&cand_x[i * n..(i + 1) * n]);
+                        trace.push((equiv(spent), best_f));
+                    }
+                    break;
+                }
+                // 3. Rank under the cap.
+                if self.completes() && reps.len() > cells {
+                    let screened = self.screen_count(cells).min(reps.len());
+                    for &i in &reps[..screened] {
+                        cands[i].screened = true;
+                    }
+                    let inc = &best_x;
+                    let ranking = self.ranking;
+                    let complete = |(c, x): (&mut Cand<P::Checkpoint>, &mut [f64])| {
+                        if !c.screened {
+                            return;
+                        }
+                        let cp = c.cp.clone();
+                        let (f, _) = match ranking {
+                            Ranking::Policy(p) => rollout(problem, grid, cp, k + 1, p, x),
+                            _ => {
+                                x[k + 1..].copy_from_slice(&inc[k + 1..]);
+                                finish_from(problem, cp, k + 1, x)
+                            }
+                        };
+                        c.score = f;
+                    };
+                    let it_c = &mut cands[..count];
+                    let it_x = &mut cand_x[..count * n];
+                    if self.parallel {
+                        it_c.par_iter_mut().zip(it_x.par_chunks_mut(n)).for_each(complete);
+                    } else {
+                        it_c.iter_mut().zip(it_x.chunks_mut(n)).for_each(complete);
+                    }
+                    spent += screened as u64 * (n - k - 1) as u64;
+                    // Every completion is a complete point: offer them in rank order.
+                    for &i in &reps[..screened] {
+                        if cands[i].score < best_f {
+                            best_f = cands[i].score;
+                            best_x.copy_from_slice(&cand_x[i * n..(i + 1) * n]);
+                            trace.push((equiv(spent), best_f));
+                        }
+                    }
+                    reps.truncate(screened);
+                    reps.sort_unstable_by(|&a, &b| {
+                        cands[a].score.total_cmp(&cands[b].score).then(a.cmp(&b))
+                    });
+                }
+                if reps.len() > cells {
+                    result.capped += (reps.len() - cells) as u64;
+                    reps.truncate(cells);
+                }
+                // 4. The survivors are the next stage's members (in rank order).
+                next_x.clear();
+                next_cp.clear();
+                for &i in &reps {
+                    next_x.extend_from_slice(&cand_x[i * n..(i + 1) * n]);
+                    next_cp.push(cands[i].cp.clone());
+                }
+                std::mem::swap(&mut mem_x, &mut next_x);
+                std::mem::swap(&mut mem_cp, &mut next_cp);
+            }
+        }
+        result.x = best_x;
+        result.f = best_f;
+        result.evaluations = equiv(spent);
+        result.stages_simulated = spent;
+        result.trace = trace;
+        Ok(result)
+    }
+}
+
+/// The cost of `x` resumed from `cp` at stage `k`, and the stages simulated.
+fn finish_from<P: Sequential>(problem: &P, mut cp: P::Checkpoint, k: usize, x: &[f64]) -> (f64, u64) {
+    let n = problem.stages();
+    for j in k..n {
+        if !problem.advance(&mut cp, j, x) {
+            return (f64::INFINITY, (j - k + 1) as u64);
+        }
+    }
+    (sanitize(problem.finish(&cp)), (n - k) as u64)
+}
+
+/// Completes `x` (stages `..k` simulated into `cp`) by base policy `p`, writing the decisions
+/// into `x[k..]`; returns the cost and the stages simulated.
+fn rollout<P: Sequential>(
+    problem: &P,
+    grid: &Grid,
+    mut cp: P::Checkpoint,
+    k: usize,
+    p: usize,
+    x: &mut [f64],
+) -> (f64, u64) {
+    let n = problem.stages();
+    for j in k..n {
+        let d = problem.base_decision(&cp, j, p);
+        x[j] = grid.clamp_index(j, d / grid.spacing) as f64 * grid.spacing;
+        if !problem.advance(&mut cp, j, x) {
+            for (i, v) in x.iter_mut().enumerate().skip(j + 1) {
+                *v = grid.lo[i] as f64 * grid.spacing;
+            }
+            return (f64::INFINITY, (j - k + 1) as u64);
+        }
+    }
+    (sanitize(problem.finish(&cp)), (n - k) as u64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::beam::tests::{dp_optimum, grid, Track, TARGET};
+    use crate::Staged;
+
+    #[test]
+    fn exact_cells_find_the_dp_optimum() {
+        let g = grid();
+        let opt = dp_optimum();
+        let sb = StateBeam {
+            max_evals: 1_000_000,
+            max_cells: 100_000,
+            ..StateBeam::default()
+        };
+        let r = sb.minimize(&Track, &g, &[]).unwrap();
+        // Positions and velocities are integers: cells of 1 merge only equal states, and the
+        // cap is above the number of reachable states, so this is exact DP.
+        assert_eq!(r.capped, 0, "{r:?}");
+        assert!(r.merged > 0);
+        assert!((r.f - opt).abs() < 1e-9, "{} vs {opt}", r.f);
+        assert_eq!(r.f, Track.cost_plain(&r.x));
+        assert!(r.evaluations as u64 * TARGET.len() as u64 >= r.stages_simulated);
+        assert!(r.evaluations <= sb.cost_estimate(&g, r.cells, 0));
+        // Bit-identical without threads.
+        let seq = StateBeam {
+            parallel: false,
+            ..sb.clone()
+        }
+        .minimize(&Track, &g, &[])
+        .unwrap();
+        assert_eq!(seq, r);
+    }
+
+    #[test]
+    fn capped_and_coarse_cells_stay_near_the_optimum_within_budget() {
+        let g = grid();
+        let opt = dp_optimum();
+        let x0 = [1.0, 1.0, 0.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 2.0];
+        let f0 = Track.cost_plain(&x0);
+        for ranking in [Ranking::Partial, Ranking::Incumbent, Ranking::Policy(0)] {
+            for (scale, budget) in [(1.0, 300), (2.0, 300), (1.0, 40), (3.0, 100)] {
+                let sb = StateBeam {
+                    cell_scale: scale,
+                    ranking,
+                    max_evals: budget,
+                    ..StateBeam::default()
+                };
+                let r = sb.minimize(&Track, &g, &[x0.to_vec()]).unwrap();
+                assert!(r.cells > 0);
+                assert!(r.evaluations <= budget, "{ranking:?} {scale}: {r:?}");
+                assert!(r.f <= f0);
+                assert!(r.f >= opt - 1e-9);
+                assert_eq!(r.f, Track.cost_plain(&r.x));
+                assert!(
+                    r.f <= 2.0 * opt + 1e-9,
+                    "{ranking:?} scale {scale} budget {budget}: {} vs optimum {opt}",
+                    r.f
+                );
+                let seq = StateBeam {
+                    parallel: false,
+                    ..sb.clone()
+                }
+                .minimize(&Track, &g, &[x0.to_vec()])
+                .unwrap();
+                assert_eq!(seq, r);
+            }
+        }
+        // A budget below one cell keeps the start.
+        let r = StateBeam {
+            max_evals: 2,
+            ..StateBeam::default()
+        }
+        .minimize(&Track, &g, &[x0.to_vec()])
+        .unwrap();
+        assert_eq!((r.cells, r.f), (0, f0));
+    }
+
+    #[test]
+    fn bad_settings_are_refused() {
+        let g = grid();
+        let bad = [
+            StateBeam {
+                max_evals: 0,
+                ..StateBeam::default()
+            },
+            StateBeam {
+                cell_scale: 0.0,
+                ..StateBeam::default()
+            },
+            StateBeam {
+                screen: 0.5,
+                ..StateBeam::default()
+            },
+            StateBeam {
+                ranking: Ranking::Policy(1),
+                ..StateBeam::default()
+            },
+        ];
+        for sb in bad {
+            assert!(sb.minimize(&Track, &g, &[]).is_err(), "{sb:?}");
+        }
+        assert!(StateBeam::default()
+            .minimize(&Track, &g, &[vec![0.0; 3]])
+            .is_err());
+    }
+}
