@@ -6,6 +6,7 @@
 use rayon::prelude::*;
 
 use crate::beam::{BeamSearch, Sequential, Tail};
+use crate::state_beam::StateBeam;
 use crate::cmaes::CmaEs;
 use crate::eval::{Evaluator, Exhausted};
 use crate::grid::Grid;
@@ -937,7 +938,7 @@ pub struct Start {
 /// One independent run of a portfolio.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PortfolioRun {
-    /// `beam`, `hooke-jeeves`, `cma-es` or `ils`.
+    /// `beam`, `state-beam`, `hooke-jeeves`, `cma-es` or `ils`.
     pub method: &'static str,
     /// Start label (`beam:0`, `random:3`, `best-2`...).
     pub start: String,
@@ -952,7 +953,7 @@ pub struct PortfolioRun {
 /// Best cost against evaluations for one method of a portfolio.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MethodTrace {
-    /// `beam`, `hooke-jeeves`, `cma-es`, `ils` or `polish`.
+    /// `beam`, `state-beam`, `hooke-jeeves`, `cma-es`, `ils` or `polish`.
     pub method: &'static str,
     /// `(evaluations spent on this method so far, best cost this method has found so far)`;
     /// the runs of a method are laid end to end in run order. The `ils` and `polish` traces
@@ -1037,6 +1038,15 @@ pub struct Portfolio {
     pub beam_fraction: f64,
     /// Widest beam (the width is the largest that fits the beam's share). Default `64`.
     pub beam_max_width: usize,
+    /// Fraction of the budget (less the polish reserve) given to a [`StateBeam`] (settings
+    /// `state_beam`, its budget this share) at the end of phase 0 of
+    /// [`Portfolio::minimize_sequential`], from the best of the starts and the beams' points;
+    /// its point joins the candidates of the chains (method `state-beam`). Ignored for problems
+    /// without state features and by [`Portfolio::minimize`]; `beam_fraction +
+    /// state_beam_fraction` at most 1. Default `0` (off).
+    pub state_beam_fraction: f64,
+    /// The state beam of phase 0 (its `max_evals` is replaced by its share).
+    pub state_beam: StateBeam,
     /// Evaluations held back for the final polish, in polish neighbourhoods (at most a third
     /// of the budget). Default `1.1`.
     pub polish_reserve: f64,
@@ -1070,6 +1080,8 @@ impl Default for Portfolio {
             phase1_fraction: 0.1,
             beam_fraction: 0.25,
             beam_max_width: 64,
+            state_beam_fraction: 0.0,
+            state_beam: StateBeam::default(),
             polish_reserve: 1.1,
             ils: IlsSettings::default(),
             elite_size: 0,
@@ -1132,6 +1144,14 @@ impl Portfolio {
         P: Sequential,
         P::Checkpoint: Sync,
     {
+        let both = self.beam_fraction + self.state_beam_fraction;
+        if self.state_beam_fraction < 0.0 || !(0.0..=1.0).contains(&both) {
+            return Err(Error::invalid(
+                "state_beam_fraction",
+                self.state_beam_fraction,
+                "must be >= 0, with beam_fraction + state_beam_fraction <= 1",
+            ));
+        }
         if !(0.0..=1.0).contains(&self.beam_fraction) {
             return Err(Error::invalid(
                 "beam_fraction",
@@ -1171,7 +1191,41 @@ impl Portfolio {
                 })
                 .collect()
         };
-        self.run(&f, starts, bounds, Some(&beams))
+        // The state beam's share of phase 0, from the starts and the beams' points.
+        let phase0 = |grid: &Grid, budget: usize, xs: &[Vec<f64>]| -> Vec<RunOut> {
+            let sb = if both > 0.0 {
+                (budget as f64 * self.state_beam_fraction / both) as usize
+            } else {
+                0
+            };
+            let mut out = beams(grid, budget - sb, xs);
+            if sb == 0 || problem.features() == 0 || problem.stages() != grid.dim() {
+                return out;
+            }
+            let mut from = xs.to_vec();
+            from.extend(out.iter().map(|r| r.run.x.clone()));
+            let run = StateBeam {
+                max_evals: sb,
+                parallel: self.parallel,
+                ..self.state_beam.clone()
+            };
+            if let Ok(r) = run.minimize(problem, grid, &from) {
+                let idx = grid.nearest(&r.x);
+                out.push(RunOut {
+                    run: PortfolioRun {
+                        method: "state-beam",
+                        start: "state-beam".into(),
+                        x: grid.real(&idx),
+                        f: r.f,
+                        evaluations: r.evaluations,
+                    },
+                    idx,
+                    trace: r.trace,
+                });
+            }
+            out
+        };
+        self.run(&f, starts, bounds, Some(&phase0))
     }
 
     fn run<F>(
@@ -1235,7 +1289,8 @@ impl Portfolio {
         // Phase 0: the beams (sequential problems only).
         let out0: Vec<RunOut> = match phase0 {
             Some(p0) => {
-                let b = ((self.max_evals - reserve) as f64 * self.beam_fraction) as usize;
+                let share = (self.beam_fraction + self.state_beam_fraction).min(1.0);
+                let b = ((self.max_evals - reserve) as f64 * share) as usize;
                 let xs: Vec<Vec<f64>> = starts.iter().map(|s| s.x.clone()).collect();
                 p0(&grid, b, &xs)
             }
@@ -1442,8 +1497,14 @@ impl Portfolio {
         let runs_within_1pct = all.iter().filter(|r| r.run.f <= thresh).count();
         // Traces per method.
         let mut traces: Vec<MethodTrace> = Vec::new();
+        let beams_used: usize = out1
+            .iter()
+            .filter(|r| r.run.method == "beam")
+            .map(|r| r.run.evaluations)
+            .sum();
         for (method, group, offset) in [
             ("beam", &out1, 0usize),
+            ("state-beam", &out1, beams_used),
             ("hooke-jeeves", &out1, 0),
             ("cma-es", &out1, 0),
             ("ils", &out2, used1),

@@ -29,6 +29,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Without `budget=`, each case runs with its own budget (`Scenario::max_evals`).
     let mut budget_given = false;
     let mut record: Option<String> = None;
+    let mut dp: Option<usize> = None;
+    let mut cells: Option<[f64; 7]> = None;
     let args: Vec<String> = args.collect();
     let how = args
         .iter()
@@ -65,6 +67,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "elite" => pf.elite_size = v.parse()?,
             "relink_rounds" => pf.relink_rounds = v.parse()?,
             "relink_frac" => pf.relink_fraction = v.parse()?,
+            "sb" => pf.state_beam_fraction = v.parse()?,
+            "sb_scale" => pf.state_beam.cell_scale = v.parse()?,
+            "sb_cells" => pf.state_beam.cells = v.parse()?,
+            "sb_max_cells" => pf.state_beam.max_cells = v.parse()?,
+            "sb_screen" => pf.state_beam.screen = v.parse()?,
+            "sb_rank" => {
+                pf.state_beam.ranking = match v {
+                    "partial" => optim::Ranking::Partial,
+                    "incumbent" => optim::Ranking::Incumbent,
+                    p => optim::Ranking::Policy(
+                        p.strip_prefix("policy")
+                            .ok_or("sb_rank: partial, incumbent or policyN")?
+                            .parse()?,
+                    ),
+                }
+            }
+            // The state beam alone with this budget (no starts): cost, equivalents, cells.
+            "dp" => dp = Some(v.parse()?),
+            // The passage's state cells (7 sizes, see passage::objective::STATE_CELLS).
+            "state_cells" => {
+                let c: Vec<f64> = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
+                cells = Some(c.try_into().map_err(|_| "state_cells: 7 sizes")?);
+            }
             "verbose" => verbose = v == "1",
             "record" => record = Some(v.to_string()),
             _ => return Err(format!("unknown key {k}").into()),
@@ -123,10 +148,41 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Ok(());
     }
     let lattice = sc.raw.control.lattice_deg;
+    if let Some(budget) = dp {
+        for name in &cases {
+            let case = sc.case(name).ok_or("no such case")?;
+            let mut p = sc.passage(case);
+            if let Some(c) = cells {
+                p.state_cells = c;
+            }
+            let max = case.rudder_max_deg;
+            let grid = optim::Grid::new(&Bounds::uniform(p.orders(), -max, max)?, lattice)?;
+            let sb = optim::StateBeam {
+                max_evals: budget,
+                ..pf.state_beam.clone()
+            };
+            let t0 = Instant::now();
+            let r = sb.minimize(&p, &grid, &[])?;
+            let deg: Vec<i64> = r.x.iter().map(|v| v.round() as i64).collect();
+            println!(
+                "{name:<28} dp cost {:>9.1} evals {:>6} cells {:>5} merged {} capped {} wall {:.2}s\n    {deg:?}",
+                r.f,
+                r.evaluations,
+                r.cells,
+                r.merged,
+                r.capped,
+                t0.elapsed().as_secs_f64()
+            );
+        }
+        return Ok(());
+    }
     let mut sum = std::collections::HashMap::<String, Vec<f64>>::new();
     for name in &cases {
         let case = sc.case(name).ok_or("no such case")?;
-        let p = sc.passage(case);
+        let mut p = sc.passage(case);
+        if let Some(c) = cells {
+            p.state_cells = c;
+        }
         let n = p.orders();
         let max = case.rudder_max_deg;
         let b = Bounds::uniform(n, -max, max)?;

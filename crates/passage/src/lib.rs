@@ -527,6 +527,7 @@ impl Scenario {
             steps: (p.duration / dt).round() as usize,
             outside_weight: self.raw.objective.outside_lane_weight,
             rudder_change_weight: self.raw.objective.rudder_change_weight,
+            state_cells: objective::STATE_CELLS,
         }
     }
 

@@ -54,6 +54,9 @@ pub struct Passage<'a> {
     /// Weight of the rudder activity term \[m s per degree of order change\] (0: seed 000's
     /// cost).
     pub rudder_change_weight: f64,
+    /// Cell sizes of the state features of [`optim::StateBeam`]
+    /// ([`Sequential::state_features`]); default [`STATE_CELLS`].
+    pub state_cells: [f64; 7],
 }
 
 /// Everything the rest of a passage needs at a hold boundary (the [`Staged`] checkpoint):
@@ -309,7 +312,55 @@ impl Sequential for Passage<'_> {
         let (k, td, look, cog) = ROLLOUT_POLICIES[policy];
         self.helm_with(&cp.state, k, td, look, cog)
     }
+
+    fn features(&self) -> usize {
+        STATE_CELLS.len()
+    }
+
+    /// The state cells of [`optim::StateBeam`]: what the rest of the passage depends on, in
+    /// units of [`STATE_CELLS`]. All prefixes of a stage are at the same time, so the state is
+    /// where the ship is relative to the lane, where it points and how it moves:
+    ///
+    /// 0. chainage of the centre of gravity along the centre line (cell 20 m: the holds cover
+    ///    ≈ 150 m, and the prefixes of a stage spread over a few hundred metres along track);
+    /// 1. signed cross-track distance of the centre of gravity (cell 4 m: the best schedules
+    ///    keep a mean |XTE| of 5–8 m, and the cost is the integral of |XTE|);
+    /// 2. heading (cell 1°; the heading itself rather than its error to the segment's course,
+    ///    which jumps at every vertex of the centre line and would split equal states);
+    /// 3. yaw rate (cell 0.05 °/s: at 0.05 °/s the heading drifts 1.5° in a 30 s hold);
+    /// 4. sway velocity (cell 0.1 m/s, ≈ 3 m of drift in a hold);
+    /// 5. surge velocity (cell 0.1 m/s, ≈ 3 m of progress in a hold);
+    /// 6. actual rudder angle (cell 5°, the order lattice: at 2.32 °/s the rudder may still be
+    ///    moving at a hold boundary).
+    ///
+    /// The cells are [`Passage::state_cells`] (default [`STATE_CELLS`]); the search's
+    /// `cell_scale` coarsens all of them together.
+    fn state_features(&self, cp: &Checkpoint, out: &mut [f64]) {
+        let s = &cp.state;
+        let pos = self.lane.locate(self.cg(s));
+        let raw = [
+            pos.chainage,
+            pos.cross_track,
+            s.psi.to_degrees(),
+            s.r.to_degrees(),
+            s.v,
+            s.u,
+            s.delta.to_degrees(),
+        ];
+        for ((o, v), c) in out.iter_mut().zip(raw).zip(self.state_cells) {
+            *o = v / c;
+        }
+    }
+
+    fn partial_cost(&self, cp: &Checkpoint) -> f64 {
+        self.finish(cp)
+    }
 }
+
+/// Cell sizes of the state features ([`Passage::state_features`](Sequential::state_features)):
+/// chainage 20 m, cross-track 4 m, heading 1°, yaw rate 0.05 °/s, sway 0.1 m/s, surge 0.1 m/s,
+/// rudder angle 5°.
+pub const STATE_CELLS: [f64; 7] = [20.0, 4.0, 1.0, 0.05, 0.1, 0.1, 5.0];
 
 impl Staged for Passage<'_> {
     type Checkpoint = Checkpoint;
