@@ -64,6 +64,13 @@ pub trait Sequential: Staged {
     fn partial_cost(&self, cp: &Self::Checkpoint) -> f64 {
         self.finish(cp)
     }
+
+    /// A cheap estimate of the cost still to come from the checkpoint `cp` (a heuristic, no
+    /// simulation), for [`Ranking::Estimate`](crate::Ranking::Estimate). Default `0`.
+    fn cost_to_go(&self, cp: &Self::Checkpoint) -> f64 {
+        let _ = cp;
+        0.0
+    }
 }
 
 /// How the beam's extensions are completed for scoring.

@@ -44,6 +44,9 @@ use crate::Error;
 pub enum Ranking {
     /// The partial cost of the cell's prefix (no completion: a truncated DP).
     Partial,
+    /// The partial cost plus the problem's cheap estimate of the cost to go
+    /// ([`Sequential::cost_to_go`]), also deciding which prefix a cell keeps.
+    Estimate,
     /// The cost of the prefix completed by the suffix of the best complete point so far.
     Incumbent,
     /// The cost of the prefix completed by base policy `p` of the problem.
@@ -61,6 +64,9 @@ pub struct StateBeam {
     /// Multiplies every cell of the problem (> 0; larger: coarser cells, more merging).
     /// Default `1.0`.
     pub cell_scale: f64,
+    /// Prefixes kept per cell (>= 1; the cheapest by partial cost). `1` (default) is the
+    /// dominance rule; more keep some of the spread of states inside a coarse cell.
+    pub per_cell: usize,
     /// Ranking of the cells under the cap. Default [`Ranking::Partial`].
     pub ranking: Ranking,
     /// With a completing ranking, the cells (cheapest by partial cost) completed per stage, as
@@ -78,6 +84,7 @@ impl Default for StateBeam {
             cells: 0,
             max_cells: 4096,
             cell_scale: 1.0,
+            per_cell: 1,
             ranking: Ranking::Partial,
             screen: 2.0,
             max_evals: 10_000,
@@ -111,6 +118,8 @@ pub struct StateBeamResult {
 struct Cand<C> {
     cp: C,
     ok: bool,
+    /// The partial cost (plus the cost-to-go estimate under [`Ranking::Estimate`]; the final
+    /// cost at the last stage).
     partial: f64,
     score: f64,
     screened: bool,
@@ -118,7 +127,7 @@ struct Cand<C> {
 
 impl StateBeam {
     fn completes(&self) -> bool {
-        self.ranking != Ranking::Partial
+        matches!(self.ranking, Ranking::Incumbent | Ranking::Policy(_))
     }
 
     fn screen_count(&self, cells: usize) -> usize {
@@ -190,6 +199,9 @@ impl StateBeam {
                 self.cell_scale,
                 "must be finite and > 0",
             ));
+        }
+        if self.per_cell == 0 {
+            return Err(Error::invalid("per_cell", 0, "must be >= 1"));
         }
         if self.screen.is_nan() || self.screen < 1.0 {
             return Err(Error::invalid("screen", self.screen, "must be >= 1"));
@@ -292,6 +304,8 @@ impl StateBeam {
             let mut order: Vec<usize> = Vec::with_capacity(cap);
             let mut reps: Vec<usize> = Vec::with_capacity(cap);
             let scale = self.cell_scale;
+            let estimate = self.ranking == Ranking::Estimate;
+            let per_cell = self.per_cell;
             for k in 0..n {
                 let lo = grid.lo[k];
                 let vals = grid.span(k) as usize;
@@ -332,6 +346,8 @@ impl StateBeam {
                     c.partial = if c.ok {
                         if k + 1 == n {
                             sanitize(problem.finish(&c.cp))
+                        } else if estimate {
+                            sanitize(problem.partial_cost(&c.cp) + problem.cost_to_go(&c.cp))
                         } else {
                             sanitize(problem.partial_cost(&c.cp))
                         }
@@ -380,8 +396,14 @@ impl StateBeam {
                         .then(a.cmp(&b))
                 });
                 reps.clear();
+                let mut run = 0;
                 for (j, &i) in order.iter().enumerate() {
-                    if j == 0 || key(order[j - 1]) != key(i) {
+                    run = if j > 0 && key(order[j - 1]) == key(i) {
+                        run + 1
+                    } else {
+                        0
+                    };
+                    if run < per_cell {
                         reps.push(i);
                     }
                 }
@@ -545,7 +567,12 @@ mod tests {
         let opt = dp_optimum();
         let x0 = [1.0, 1.0, 0.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 2.0];
         let f0 = Track.cost_plain(&x0);
-        for ranking in [Ranking::Partial, Ranking::Incumbent, Ranking::Policy(0)] {
+        for ranking in [
+            Ranking::Partial,
+            Ranking::Estimate,
+            Ranking::Incumbent,
+            Ranking::Policy(0),
+        ] {
             for (scale, budget) in [(1.0, 300), (2.0, 300), (1.0, 40), (3.0, 100)] {
                 let sb = StateBeam {
                     cell_scale: scale,
@@ -597,6 +624,10 @@ mod tests {
             },
             StateBeam {
                 screen: 0.5,
+                ..StateBeam::default()
+            },
+            StateBeam {
+                per_cell: 0,
                 ..StateBeam::default()
             },
             StateBeam {

@@ -31,6 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut record: Option<String> = None;
     let mut dp: Option<usize> = None;
     let mut cells: Option<[f64; 7]> = None;
+    let mut ctg: Option<f64> = None;
     let args: Vec<String> = args.collect();
     let how = args
         .iter()
@@ -72,10 +73,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "sb_cells" => pf.state_beam.cells = v.parse()?,
             "sb_max_cells" => pf.state_beam.max_cells = v.parse()?,
             "sb_screen" => pf.state_beam.screen = v.parse()?,
+            "sb_per_cell" => pf.state_beam.per_cell = v.parse()?,
             "sb_rank" => {
                 pf.state_beam.ranking = match v {
                     "partial" => optim::Ranking::Partial,
                     "incumbent" => optim::Ranking::Incumbent,
+                    "estimate" => optim::Ranking::Estimate,
                     p => optim::Ranking::Policy(
                         p.strip_prefix("policy")
                             .ok_or("sb_rank: partial, incumbent or policyN")?
@@ -85,6 +88,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             // The state beam alone with this budget (no starts): cost, equivalents, cells.
             "dp" => dp = Some(v.parse()?),
+            "ctg" => ctg = Some(v.parse()?),
             // The passage's state cells (7 sizes, see passage::objective::STATE_CELLS).
             "state_cells" => {
                 let c: Vec<f64> = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
@@ -155,6 +159,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             if let Some(c) = cells {
                 p.state_cells = c;
             }
+            if let Some(c) = ctg {
+                p.cost_to_go_s = c;
+            }
             let max = case.rudder_max_deg;
             let grid = optim::Grid::new(&Bounds::uniform(p.orders(), -max, max)?, lattice)?;
             let sb = optim::StateBeam {
@@ -182,6 +189,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let mut p = sc.passage(case);
         if let Some(c) = cells {
             p.state_cells = c;
+        }
+        if let Some(c) = ctg {
+            p.cost_to_go_s = c;
         }
         let n = p.orders();
         let max = case.rudder_max_deg;

@@ -528,6 +528,7 @@ impl Scenario {
             outside_weight: self.raw.objective.outside_lane_weight,
             rudder_change_weight: self.raw.objective.rudder_change_weight,
             state_cells: objective::STATE_CELLS,
+            cost_to_go_s: objective::COST_TO_GO_S,
         }
     }
 

@@ -57,6 +57,9 @@ pub struct Passage<'a> {
     /// Cell sizes of the state features of [`optim::StateBeam`]
     /// ([`Sequential::state_features`]); default [`STATE_CELLS`].
     pub state_cells: [f64; 7],
+    /// Horizon of the cost-to-go estimate of [`optim::StateBeam`]
+    /// ([`Sequential::cost_to_go`]) \[s\]; default [`COST_TO_GO_S`].
+    pub cost_to_go_s: f64,
 }
 
 /// Everything the rest of a passage needs at a hold boundary (the [`Staged`] checkpoint):
@@ -355,7 +358,40 @@ impl Sequential for Passage<'_> {
     fn partial_cost(&self, cp: &Checkpoint) -> f64 {
         self.finish(cp)
     }
+
+    /// ∫ |XTE| dt over the next `cost_to_go_s` seconds (at most the rest of the passage) if
+    /// the ship kept its speed over ground, its yaw rate and its drift: the cross-track
+    /// distance grows at SOG · sin(χ − course of the lane), χ the course over ground turning
+    /// at the yaw rate; 10 rectangle steps. It ranks a prefix that ends heading off the line
+    /// behind one that ends heading along it.
+    fn cost_to_go(&self, cp: &Checkpoint) -> f64 {
+        let s = &cp.state;
+        let left = self.steps as f64 * self.dt - (s.t - self.init.t);
+        let tau = self.cost_to_go_s.min(left);
+        if tau <= 0.0 {
+            return 0.0;
+        }
+        let pos = self.lane.locate(self.cg(s));
+        let c = &self.env.0;
+        let (sn, cs) = s.psi.sin_cos();
+        let vn = s.u * cs - s.v * sn + c.current_north;
+        let ve = s.u * sn + s.v * cs + c.current_east;
+        let sog = vn.hypot(ve);
+        let mut e = ve.atan2(vn) - pos.course;
+        let mut x = pos.cross_track;
+        let h = tau / 10.0;
+        let mut sum = 0.0;
+        for _ in 0..10 {
+            x += sog * e.sin() * h;
+            e += s.r * h;
+            sum += x.abs() * h;
+        }
+        sum
+    }
 }
+
+/// Default horizon of the passage's cost-to-go estimate \[s\] (two holds).
+pub const COST_TO_GO_S: f64 = 60.0;
 
 /// Cell sizes of the state features ([`Passage::state_features`](Sequential::state_features)):
 /// chainage 20 m, cross-track 4 m, heading 1°, yaw rate 0.05 °/s, sway 0.1 m/s, surge 0.1 m/s,
