@@ -6,11 +6,11 @@
 use rayon::prelude::*;
 
 use crate::beam::{BeamSearch, Sequential, Tail};
-use crate::state_beam::StateBeam;
 use crate::cmaes::CmaEs;
 use crate::eval::{Evaluator, Exhausted};
 use crate::grid::Grid;
 use crate::rng::Rng;
+use crate::state_beam::StateBeam;
 use crate::{Bounds, Error, HookeJeeves};
 
 /// Steps of the polish neighbourhood, in lattice spacings.

@@ -56,8 +56,9 @@ pub enum Ranking {
 /// State-bucketed beam search (see the module documentation).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateBeam {
-    /// Cells kept per stage; `0` (default): the most that fit the budget, at most `max_cells`.
-    /// A number above what fits is reduced to it.
+    /// Prefixes kept per stage (the cap; one per cell with `per_cell = 1`); `0` (default): the
+    /// most that fit the budget, at most `max_cells`. A number above what fits is reduced to
+    /// it.
     pub cells: usize,
     /// Cap of the automatic cell count. Default `4096`.
     pub max_cells: usize,
@@ -104,7 +105,7 @@ pub struct StateBeamResult {
     pub evaluations: usize,
     /// Stages simulated.
     pub stages_simulated: u64,
-    /// Cells kept per stage (the cap used; 0 if the budget did not allow a single one).
+    /// Prefixes kept per stage (the cap used; 0 if the budget did not allow a single one).
     pub cells: usize,
     /// Extensions dropped because a cheaper prefix reached the same cell.
     pub merged: u64,
@@ -113,6 +114,15 @@ pub struct StateBeamResult {
     /// `(evaluation equivalents so far, best cost so far)` after every improvement.
     pub trace: Vec<(usize, f64)>,
 }
+
+/// A candidate of the extension loop with its prefix row, feature and key buffers.
+type Ext<'a, C> = (
+    usize,
+    (
+        (&'a mut Cand<C>, &'a mut [f64]),
+        (&'a mut [f64], &'a mut [i64]),
+    ),
+);
 
 /// One extension of a stage.
 struct Cand<C> {
@@ -329,13 +339,7 @@ impl StateBeam {
                     feats.resize(count * nf, 0.0);
                 }
                 // 1. Extend every member by every value.
-                let extend = |(i, ((c, x), (f, key))): (
-                    usize,
-                    (
-                        (&mut Cand<P::Checkpoint>, &mut [f64]),
-                        (&mut [f64], &mut [i64]),
-                    ),
-                )| {
+                let extend = |(i, ((c, x), (f, key))): Ext<'_, P::Checkpoint>| {
                     let parent = i / vals;
                     x[..k].copy_from_slice(&mem_x[parent * n..parent * n + k]);
                     x[k] = (lo + (i % vals) as i64) as f64 * h;
@@ -413,7 +417,10 @@ impl StateBeam {
                 }
                 // By partial cost (ties by index).
                 reps.sort_unstable_by(|&a, &b| {
-                    cands[a].partial.total_cmp(&cands[b].partial).then(a.cmp(&b))
+                    cands[a]
+                        .partial
+                        .total_cmp(&cands[b].partial)
+                        .then(a.cmp(&b))
                 });
                 if k + 1 == n {
                     // Complete points: the cheapest is the answer of the last stage.
@@ -450,7 +457,9 @@ impl StateBeam {
                     let it_c = &mut cands[..count];
                     let it_x = &mut cand_x[..count * n];
                     if self.parallel {
-                        it_c.par_iter_mut().zip(it_x.par_chunks_mut(n)).for_each(complete);
+                        it_c.par_iter_mut()
+                            .zip(it_x.par_chunks_mut(n))
+                            .for_each(complete);
                     } else {
                         it_c.iter_mut().zip(it_x.chunks_mut(n)).for_each(complete);
                     }
@@ -493,7 +502,12 @@ impl StateBeam {
 }
 
 /// The cost of `x` resumed from `cp` at stage `k`, and the stages simulated.
-fn finish_from<P: Sequential>(problem: &P, mut cp: P::Checkpoint, k: usize, x: &[f64]) -> (f64, u64) {
+fn finish_from<P: Sequential>(
+    problem: &P,
+    mut cp: P::Checkpoint,
+    k: usize,
+    x: &[f64],
+) -> (f64, u64) {
     let n = problem.stages();
     for j in k..n {
         if !problem.advance(&mut cp, j, x) {

@@ -50,7 +50,10 @@ fn state_features_are_the_ship_state_in_cell_units() {
     assert!(p.advance(&mut cp, 0, &x) && p.advance(&mut cp, 1, &x));
     p.state_features(&cp, &mut f);
     assert!(f[3] > 1.0, "yaw rate {} cells", f[3]);
-    assert!((f[6] - 7.0).abs() < 1e-9, "rudder at 35 deg = 7 cells: {f:?}");
+    assert!(
+        (f[6] - 7.0).abs() < 1e-9,
+        "rudder at 35 deg = 7 cells: {f:?}"
+    );
     assert!(f[1] > 0.0 && f[2] > s.psi.to_degrees(), "{f:?}");
     assert_eq!(p.partial_cost(&cp), p.finish(&cp));
     assert!(p.cost_to_go(&cp) > 0.0);
@@ -73,8 +76,14 @@ fn state_beam_is_exact_on_its_schedule_and_thread_independent() {
                 ranking,
                 ..StateBeam::default()
             };
-            let r1 = in_pool(1, || sb.minimize(&p, &grid, &[pilot.clone()]).unwrap());
-            let r2 = in_pool(2, || sb.minimize(&p, &grid, &[pilot.clone()]).unwrap());
+            let r1 = in_pool(1, || {
+                sb.minimize(&p, &grid, std::slice::from_ref(&pilot))
+                    .unwrap()
+            });
+            let r2 = in_pool(2, || {
+                sb.minimize(&p, &grid, std::slice::from_ref(&pilot))
+                    .unwrap()
+            });
             assert_eq!(r1, r2);
             assert!(r1.cells > 0 && r1.evaluations <= 400, "{r1:?}");
             assert_eq!(r1.f.to_bits(), p.cost(&r1.x).to_bits());
