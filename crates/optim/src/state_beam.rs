@@ -73,6 +73,10 @@ pub struct StateBeam {
     /// With a completing ranking, the cells (cheapest by partial cost) completed per stage, as
     /// a multiple of the cap (>= 1). Default `2.0`.
     pub screen: f64,
+    /// Values tried per stage: all of the lattice (`None`, default) or those within `r`
+    /// spacings of the incumbent's value at that stage (`Some(r)`: a dynamic programme over a
+    /// neighbourhood of the incumbent, which may change many variables at once).
+    pub radius: Option<i64>,
     /// Budget in evaluation equivalents. Default `10_000`.
     pub max_evals: usize,
     /// Compute extensions and completions concurrently. Default `true`.
@@ -88,6 +92,7 @@ impl Default for StateBeam {
             per_cell: 1,
             ranking: Ranking::Partial,
             screen: 2.0,
+            radius: None,
             max_evals: 10_000,
             parallel: true,
         }
@@ -155,7 +160,11 @@ impl StateBeam {
         let mut stages = (starts as u64 + 1) * n;
         let mut m = 1u64;
         for k in 0..grid.dim() {
-            let ext = m * grid.span(k) as u64;
+            let span = match self.radius {
+                Some(r) => (2 * r.max(0) + 1).min(grid.span(k)),
+                None => grid.span(k),
+            };
+            let ext = m * span as u64;
             stages += ext;
             if self.completes() && (k as u64) + 1 < n {
                 stages += ext.min(self.screen_count(cells) as u64) * (n - k as u64 - 1);
@@ -317,8 +326,15 @@ impl StateBeam {
             let estimate = self.ranking == Ranking::Estimate;
             let per_cell = self.per_cell;
             for k in 0..n {
-                let lo = grid.lo[k];
-                let vals = grid.span(k) as usize;
+                let (lo, vals) = match self.radius {
+                    Some(r) => {
+                        let c = grid.clamp_index(k, best_x[k] / h);
+                        let a = (c - r.max(0)).max(grid.lo[k]);
+                        let b = (c + r.max(0)).min(grid.hi[k]);
+                        (a, (b - a + 1) as usize)
+                    }
+                    None => (grid.lo[k], grid.span(k) as usize),
+                };
                 let m = mem_cp.len();
                 let count = m * vals;
                 // Grow the buffers to this stage's extensions (only in the first stages).
@@ -622,6 +638,43 @@ mod tests {
         .minimize(&Track, &g, &[x0.to_vec()])
         .unwrap();
         assert_eq!((r.cells, r.f), (0, f0));
+    }
+
+    #[test]
+    fn a_radius_searches_around_the_incumbent() {
+        let g = grid();
+        let opt = dp_optimum();
+        let x0 = [1.0, 1.0, 0.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 2.0];
+        let f0 = Track.cost_plain(&x0);
+        for ranking in [Ranking::Partial, Ranking::Incumbent] {
+            let sb = StateBeam {
+                radius: Some(1),
+                ranking,
+                max_evals: 200,
+                ..StateBeam::default()
+            };
+            let r = sb.minimize(&Track, &g, &[x0.to_vec()]).unwrap();
+            assert!(
+                r.f < f0 && r.f >= opt - 1e-9,
+                "{ranking:?}: {} vs {f0}",
+                r.f
+            );
+            assert_eq!(r.f, Track.cost_plain(&r.x));
+            assert!(r.evaluations <= 200);
+            // Three values per stage: the cap fits more prefixes than with all seven.
+            let all = StateBeam {
+                radius: None,
+                ..sb.clone()
+            };
+            assert!(sb.cells_for(&g, 200, 1, 4096) > all.cells_for(&g, 200, 1, 4096));
+            let seq = StateBeam {
+                parallel: false,
+                ..sb.clone()
+            }
+            .minimize(&Track, &g, &[x0.to_vec()])
+            .unwrap();
+            assert_eq!(seq, r);
+        }
     }
 
     #[test]

@@ -74,6 +74,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "sb_max_cells" => pf.state_beam.max_cells = v.parse()?,
             "sb_screen" => pf.state_beam.screen = v.parse()?,
             "sb_per_cell" => pf.state_beam.per_cell = v.parse()?,
+            "sb_radius" => pf.state_beam.radius = Some(v.parse()?),
             "sb_rank" => {
                 pf.state_beam.ranking = match v {
                     "partial" => optim::Ranking::Partial,
