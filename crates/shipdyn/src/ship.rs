@@ -48,6 +48,39 @@ pub fn built_in_names() -> Vec<&'static str> {
     BUILT_IN.iter().map(|(n, _)| *n).collect()
 }
 
+/// The length ratio λ = L_pp / `for_lpp_m` that carries a block's dimensions, written for the
+/// ship of length `for_lpp_m`, to the scale being built (lengths × λ, areas × λ², as Froude
+/// scaling does). Without `for_lpp_m` the dimensions belong to the scale being built, which is
+/// only unambiguous in a file with one scale: with several, `for_lpp_m` is required, because one
+/// length cannot be right at both (a full-scale 325.5 m waterline used to be taken for the 7 m
+/// model's). `block` names the block in messages (`"waves"`).
+pub(crate) fn length_ratio(
+    block: &str,
+    for_lpp_m: Option<f64>,
+    lpp: f64,
+    scales: &[&str],
+) -> Result<f64> {
+    let field = format!("{block}.for_lpp_m");
+    match for_lpp_m {
+        Some(l) if l.is_finite() && (MIN_LPP_M..=MAX_LPP_M).contains(&l) => Ok(lpp / l),
+        Some(l) => Err(Error::invalid(
+            &field,
+            short_number(l),
+            &format!("expected {MIN_LPP_M} <= for_lpp_m <= {MAX_LPP_M} m (an Lpp)"),
+        )),
+        None if scales.len() > 1 => Err(Error::invalid(
+            &field,
+            "missing",
+            &format!(
+                "required: the [{block}] dimensions are lengths of one scale and this ship has {} \
+                 (give the Lpp they belong to, e.g. for_lpp_m = the full-scale lpp_m)",
+                scales.join(", ")
+            ),
+        )),
+        None => Ok(1.0),
+    }
+}
+
 /// Raw ship file, exactly as written in TOML.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -624,11 +657,12 @@ impl ShipFile {
             Some(e) => Some(e.validate()?),
             None => None,
         };
+        let scales = self.scale_names();
         let wind = match &self.wind {
-            Some(w) => Some(w.validate(&p)?),
+            Some(w) => Some(w.validate(&p, &scales)?),
             None => None,
         };
-        let waves = WaveParams::new(self.waves.as_ref(), &p)?;
+        let waves = WaveParams::new(self.waves.as_ref(), &p, &scales)?;
         Ok(Ship {
             name: self.name.clone(),
             scale: scale.to_string(),

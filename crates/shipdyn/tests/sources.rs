@@ -393,6 +393,128 @@ fn ankudinov_jakobsen_drift_worked_example() {
     );
 }
 
+/// The waterline length of `[waves]` follows each scale's L_pp (`for_lpp_m = 320`): the 7 m
+/// model's is 325.5 × 7/320 m, not the ship's 325.5 m. Then eq. 36 obeys Froude scaling: in
+/// the sea scaled by λ = 320/7 (H/λ) the model's drift forces are the ship's / λ³ and its yaw
+/// moment / λ⁴, times the density ratio 1000/1025. The sway force holds only ρ, L_WL and H and
+/// scales exactly on the model as filed; surge and yaw also hold B and T, which the model file
+/// gives to three digits (1.27 m, 0.46 m for 58/λ = 1.2688 m, 20.8/λ = 0.4550 m), so they are
+/// compared on the model with B and T of exactly 58/λ and 20.8/λ.
+#[test]
+fn wave_drift_of_the_model_is_froude_scaled() {
+    let full = Ship::load("kvlcc2", "full").unwrap();
+    let model = Ship::load("kvlcc2", "model").unwrap();
+    let lambda: f64 = 320.0 / 7.0;
+    assert_eq!(full.waves.lwl, 325.5);
+    close(model.waves.lwl, 325.5 / lambda, "model L_WL");
+    let mut exact = model.waves;
+    exact.beam = 58.0 / lambda;
+    exact.draft = 20.8 / lambda;
+    let density = 1000.0 / 1025.0;
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    for (h, from_deg) in [(2.0, 30.0), (4.0, 100.0), (6.0, 160.0)] {
+        let (from, psi) = (f64::to_radians(from_deg), 0.3);
+        let f = full.waves.forces(h, from, psi, 7.0);
+        let (hm, vm) = (h / lambda, 7.0 / lambda.sqrt());
+        let m = model.waves.forces(hm, from, psi, vm);
+        let e = exact.forces(hm, from, psi, vm);
+        let s3 = density / lambda.powi(3);
+        assert!(rel(m.y, f.y * s3) < 1e-12, "Y: {} vs {}", m.y, f.y * s3);
+        assert!(rel(e.x, f.x * s3) < 1e-12, "X: {} vs {}", e.x, f.x * s3);
+        let n = f.n * s3 / lambda;
+        assert!(rel(e.n, n) < 1e-12, "N: {} vs {n}", e.n);
+        // The model as filed: its surge force within its three-digit B (the yaw moment's two
+        // terms nearly cancel in some seas, so its 1 % larger T moves N by up to 7 %).
+        assert!(rel(m.x, f.x * s3) < 2e-3, "{m:?} {f:?}");
+    }
+}
+
+/// `[waves]`: L_WL within 0.8..1.2 L_pp at the scale it belongs to (both ends accepted), and in
+/// a file with several scales a waterline length needs the L_pp it belongs to.
+#[test]
+fn waves_block_errors_name_the_field() {
+    let base = include_str!("../../../ships/kvlcc2.toml");
+    let build = |from: &str, to: &str, scale: &str| {
+        assert!(base.contains(from), "{from}");
+        shipdyn::ShipFile::from_toml(&base.replace(from, to), "w")
+            .unwrap()
+            .build(scale)
+    };
+    let lwl = "lwl_m = 325.5 ";
+    for (to, scale, want) in [
+        ("lwl_m = 256.0 ", "full", 256.0),
+        ("lwl_m = 384.0 ", "model", 384.0 * 7.0 / 320.0),
+        ("lwl_m = 256.0 ", "model", 256.0 * 7.0 / 320.0),
+        ("lwl_m = 384.0 ", "full", 384.0),
+    ] {
+        let s = build(lwl, to, scale).unwrap();
+        close(s.waves.lwl, want, to);
+    }
+    for (to, scale) in [
+        ("lwl_m = 255.9 ", "full"),
+        ("lwl_m = 384.1 ", "model"),
+        ("lwl_m = 255.9 ", "model"),
+        ("lwl_m = 384.1 ", "full"),
+        ("lwl_m = nan ", "full"),
+    ] {
+        let e = build(lwl, to, scale).unwrap_err().to_string();
+        assert!(
+            e.contains("invalid waves.lwl_m = ")
+                && e.ends_with(
+                    "expected 0.8 Lpp <= lwl_m <= 1.2 Lpp (256 to 384 m for Lpp = 320 m)"
+                ),
+            "{to} {scale}: {e}"
+        );
+    }
+    // The model's own length, written without the L_pp it belongs to, in a two-scale file.
+    let e = build("for_lpp_m = 320.0                 # full", "# full", "model")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "invalid waves.for_lpp_m = missing: required: the [waves] dimensions are lengths of one \
+         scale and this ship has full, model (give the Lpp they belong to, e.g. for_lpp_m = the \
+         full-scale lpp_m)"
+    );
+    for bad in ["0.0", "0.49", "500.1", "inf"] {
+        let e = build(
+            "for_lpp_m = 320.0                 # full",
+            &format!("for_lpp_m = {bad} # full"),
+            "full",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.starts_with("invalid waves.for_lpp_m = ")
+                && e.ends_with("expected 0.5 <= for_lpp_m <= 500 m (an Lpp)"),
+            "{bad}: {e}"
+        );
+    }
+    // A model-scale length given for the model (for_lpp_m = 7) is the same waterline.
+    let s = build(
+        "lwl_m = 325.5                     # seed 000 Table 1\nfor_lpp_m = 320.0 ",
+        "lwl_m = 7.1203125\nfor_lpp_m = 7.0 ",
+        "full",
+    )
+    .unwrap();
+    close(s.waves.lwl, 325.5, "L_WL from the model's length");
+    // One scale: lwl_m needs no for_lpp_m; without lwl_m the default is 1.017 Lpp per scale.
+    let one = include_str!("../../../ships/container300.toml")
+        .replace("[wind]", "[waves]\nlwl_m = 300.0\n\n[wind]");
+    let s = shipdyn::ShipFile::from_toml(&one, "one")
+        .unwrap()
+        .build("full")
+        .unwrap();
+    assert_eq!(s.waves.lwl, 300.0);
+    let s = build(
+        "lwl_m = 325.5                     # seed 000 Table 1\nfor_lpp_m = 320.0 ",
+        "#",
+        "model",
+    )
+    .unwrap();
+    close(s.waves.lwl, 1.017 * 7.0, "default L_WL of the model");
+}
+
 // ---------------------------------------------------------------------------------------------
 // MMG self-propulsion point (Yasukawa & Yoshimura 2015 set), closed form
 // ---------------------------------------------------------------------------------------------

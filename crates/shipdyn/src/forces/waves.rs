@@ -27,7 +27,7 @@
 use serde::Deserialize;
 
 use super::Forces;
-use crate::error::{Error, Result};
+use crate::error::{short_number, Error, Result};
 use crate::ship::Particulars;
 use crate::units::G;
 
@@ -35,8 +35,13 @@ use crate::units::G;
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WavesFile {
-    /// Waterline length \[m\] (default 1.017 Lpp).
+    /// Waterline length \[m\] at the ship of length `for_lpp_m` (default 1.017 Lpp of the scale
+    /// being built).
     pub lwl_m: Option<f64>,
+    /// Lpp of the ship `lwl_m` belongs to \[m\]: at a scale of another Lpp, L_WL scales with
+    /// Lpp/this (as `[wind] for_lpp_m`). Required with `lwl_m` when the file has several
+    /// scales; without `lwl_m` the default follows each scale's Lpp anyway.
+    pub for_lpp_m: Option<f64>,
     /// Prismatic coefficient of the fore body C_pf (default C_B / 0.99).
     pub cpf: Option<f64>,
     /// Surge term: `"ankudinov"` (seed 000 eq. 36, default) or `"sasaki"` (seed 001 eq. 19).
@@ -51,6 +56,9 @@ pub enum WaveSurge {
     /// R_AW of seed 001 eq. 19.
     Sasaki,
 }
+
+/// Range of L_WL/L_pp accepted in `[waves] lwl_m` (see [`WaveParams`]'s constructor).
+pub const LWL_OVER_LPP: (f64, f64) = (0.8, 1.2);
 
 /// Validated wave-force parameters (SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,11 +80,37 @@ pub struct WaveParams {
 }
 
 impl WaveParams {
-    pub(crate) fn new(file: Option<&WavesFile>, p: &Particulars) -> Result<WaveParams> {
-        let lwl = file.and_then(|f| f.lwl_m).unwrap_or(1.017 * p.lpp);
-        if !(lwl.is_finite() && lwl > 0.0) {
-            return Err(Error::invalid("waves.lwl_m", lwl, "expected a length > 0"));
-        }
+    pub(crate) fn new(
+        file: Option<&WavesFile>,
+        p: &Particulars,
+        scales: &[&str],
+    ) -> Result<WaveParams> {
+        let lwl = match file.and_then(|f| f.lwl_m.map(|l| (l, f.for_lpp_m))) {
+            None => 1.017 * p.lpp,
+            Some((l, for_lpp)) => {
+                let lambda = crate::ship::length_ratio("waves", for_lpp, p.lpp, scales)?;
+                // L_WL/L_pp of real hulls is about 0.97 to 1.05 (a bulb or a raked stem reaches
+                // beyond the FP, a transom stern may end before the AP); 0.8 to 1.2 leaves room
+                // and still refuses a length of another scale (325.5 m on a 7 m model).
+                let at = for_lpp.unwrap_or(p.lpp);
+                let ratio = l / at;
+                if !(ratio >= LWL_OVER_LPP.0 && ratio <= LWL_OVER_LPP.1) {
+                    return Err(Error::invalid(
+                        "waves.lwl_m",
+                        short_number(l),
+                        &format!(
+                            "expected {} Lpp <= lwl_m <= {} Lpp ({} to {} m for Lpp = {} m)",
+                            LWL_OVER_LPP.0,
+                            LWL_OVER_LPP.1,
+                            short_number(LWL_OVER_LPP.0 * at),
+                            short_number(LWL_OVER_LPP.1 * at),
+                            short_number(at)
+                        ),
+                    ));
+                }
+                l * lambda
+            }
+        };
         let cpf = file.and_then(|f| f.cpf).unwrap_or((p.cb / 0.99).min(1.0));
         if !(cpf.is_finite() && cpf > 0.0 && cpf <= 1.0) {
             return Err(Error::invalid("waves.cpf", cpf, "expected 0 < C_pf <= 1"));

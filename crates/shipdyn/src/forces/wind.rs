@@ -160,8 +160,9 @@ pub struct WindFile {
     pub mast_groups: Option<f64>,
     /// Air density \[kg/m³\] (default 1.225).
     pub rho_air_kg_m3: Option<f64>,
-    /// Lpp of the ship these dimensions belong to \[m\] (default: the scale being built). At
-    /// another scale (a model) areas scale with (Lpp/this)² and lengths with Lpp/this.
+    /// Lpp of the ship these dimensions belong to \[m\] (default: the scale being built, in a
+    /// file with one scale; required in a file with several). At another scale (a model) areas
+    /// scale with (Lpp/this)² and lengths with Lpp/this.
     pub for_lpp_m: Option<f64>,
 }
 
@@ -272,7 +273,7 @@ impl Fujiwara {
 }
 
 impl WindFile {
-    pub(crate) fn validate(&self, p: &Particulars) -> Result<WindAreas> {
+    pub(crate) fn validate(&self, p: &Particulars, scales: &[&str]) -> Result<WindAreas> {
         let pos = |n: &str, v: f64| -> Result<f64> {
             if v.is_finite() && v > 0.0 {
                 Ok(v)
@@ -284,7 +285,7 @@ impl WindFile {
                 ))
             }
         };
-        let lambda = p.lpp / pos("for_lpp_m", self.for_lpp_m.unwrap_or(p.lpp))?;
+        let lambda = crate::ship::length_ratio("wind", self.for_lpp_m, p.lpp, scales)?;
         let at = pos("frontal_area_m2", self.frontal_area_m2)? * lambda * lambda;
         let al = pos("lateral_area_m2", self.lateral_area_m2)? * lambda * lambda;
         // Above-water areas of a hull no higher than it is long (1e308 m2 used to be accepted).
