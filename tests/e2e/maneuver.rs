@@ -201,8 +201,9 @@ fn environment_flags_change_the_turn_and_calm_flags_do_not() {
 
 #[test]
 fn diverged_run_exits_1_and_fuel_is_reported_where_the_ship_has_an_engine() {
-    // A hull whose yaw pushes it ahead (X'_rr = +5 instead of +0.011) accelerates without
-    // bound in the turn: the run diverges.
+    // A hull with X'_rr = -1 instead of +0.011 (inside the ship-file range; +5 is refused as
+    // an input error since the MMG coefficients have ranges) speeds up without bound in the
+    // turn: the run diverges.
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("runaway.toml");
     let text = std::fs::read_to_string(concat!(
@@ -210,7 +211,7 @@ fn diverged_run_exits_1_and_fuel_is_reported_where_the_ship_has_an_engine() {
         "/../../ships/kvlcc2.toml"
     ))
     .unwrap()
-    .replace("x_rr = 0.011", "x_rr = 5.0");
+    .replace("x_rr = 0.011", "x_rr = -1.0");
     std::fs::write(&bad, text).unwrap();
     let out = shiproute(&[
         "maneuver",

@@ -467,9 +467,13 @@ fn waves_block_errors_name_the_field() {
         );
     }
     // The model's own length, written without the L_pp it belongs to, in a two-scale file.
-    let e = build("for_lpp_m = 320.0                 # full", "# full", "model")
-        .unwrap_err()
-        .to_string();
+    let e = build(
+        "for_lpp_m = 320.0                 # full",
+        "# full",
+        "model",
+    )
+    .unwrap_err()
+    .to_string();
     assert_eq!(
         e,
         "invalid waves.for_lpp_m = missing: required: the [waves] dimensions are lengths of one \
@@ -490,6 +494,18 @@ fn waves_block_errors_name_the_field() {
             "{bad}: {e}"
         );
     }
+    // [wind] follows the same rule (its areas are of one scale too).
+    let e = build(
+        "for_lpp_m = 320.0                 # dimensions",
+        "# dimensions",
+        "full",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("invalid wind.for_lpp_m = missing: required: the [wind] dimensions"),
+        "{e}"
+    );
     // A model-scale length given for the model (for_lpp_m = 7) is the same waterline.
     let s = build(
         "lwl_m = 325.5                     # seed 000 Table 1\nfor_lpp_m = 320.0 ",
@@ -695,12 +711,20 @@ fn rps_for_speed_balances_the_surge_force() {
     let e = rps_for_speed(&weak, u, &Conditions::default(), 0.0).unwrap_err();
     assert!(e.to_string().contains("no propeller speed balances"), "{e}");
     // A hull that is pushed ahead with the propeller stopped (negative resistance): an error.
+    // A ship file cannot say so (0 <= r0_prime), so the coefficient is set on the built model,
+    // as an identification may.
     let text =
         include_str!("../../../ships/kvlcc2.toml").replace("r0_prime = 0.022", "r0_prime = -0.022");
-    let pushed = shipdyn::ShipFile::from_toml(&text, "pushed")
+    let e = shipdyn::ShipFile::from_toml(&text, "pushed")
         .unwrap()
         .build("full")
-        .unwrap();
+        .unwrap_err();
+    assert!(e.to_string().contains("hull.r0_prime"), "{e}");
+    let mut pushed = Ship::load("kvlcc2", "full").unwrap();
+    let shipdyn::ship::Hull::Mmg(h) = &mut pushed.hull else {
+        panic!("kvlcc2 is an MMG ship")
+    };
+    h.c.r0_prime = -0.022;
     let e = rps_for_speed(&pushed, u, &Conditions::default(), 0.0).unwrap_err();
     assert!(e.to_string().contains("pushed ahead"), "{e}");
 }
@@ -1266,6 +1290,157 @@ fn mmg_block_errors_name_the_field() {
         ("w_p0 = 0.40", "w_p0 = 0.0"),
     ] {
         build(from, to).unwrap_or_else(|e| panic!("{to}: {e}"));
+    }
+}
+
+/// The MMG coefficients have generous ranges (mmg.rs says what they are based on): a wild
+/// value is an input error naming the field, the value and the range (X'_rr = 5, a slipped
+/// decimal point, used to end as a diverged run); both ends of a range are accepted. The
+/// empirical propeller's own K_T, K_Q have the MMG propeller's ranges.
+#[test]
+fn mmg_coefficient_ranges() {
+    let base = include_str!("../../../ships/kvlcc2.toml");
+    let build = |text: &str, from: &str, to: &str| {
+        assert!(text.contains(from), "{from}");
+        shipdyn::ShipFile::from_toml(&text.replace(from, to), "m")
+            .unwrap()
+            .build("full")
+    };
+    for (from, to, message) in [
+        (
+            "x_rr = 0.011",
+            "x_rr = 5.0",
+            "invalid hull.x_rr = 5: expected -2 <= x_rr <= 2",
+        ),
+        (
+            "x_rr = 0.011",
+            "x_rr = -2.01",
+            "invalid hull.x_rr = -2.01: expected -2 <= x_rr <= 2",
+        ),
+        (
+            "y_v = -0.315",
+            "y_v = 1e308",
+            "invalid hull.y_v = 1e308: expected -2 <= y_v <= 2",
+        ),
+        (
+            "y_vvv = -1.607",
+            "y_vvv = -10.01",
+            "invalid hull.y_vvv = -10.01: expected -10 <= y_vvv <= 10",
+        ),
+        (
+            "n_rrr = -0.013",
+            "n_rrr = 10.01",
+            "invalid hull.n_rrr = 10.01: expected -10 <= n_rrr <= 10",
+        ),
+        (
+            "my_prime = 0.223",
+            "my_prime = 2.5",
+            "invalid hull.my_prime = 2.5: expected 0 <= my_prime <= 2",
+        ),
+        (
+            "r0_prime = 0.022",
+            "r0_prime = -0.001",
+            "invalid hull.r0_prime = -0.001: expected 0 <= r0_prime <= 0.2",
+        ),
+        (
+            "k_t = [0.2931,",
+            "k_t = [1.5,",
+            "invalid propeller.k_t[0] = 1.5: expected 0 <= k_t[0] <= 1",
+        ),
+        (
+            "-0.2753, -0.1385]",
+            "-0.2753, -3.0]",
+            "invalid propeller.k_t[2] = -3: expected -2 <= k_t[2] <= 2",
+        ),
+        (
+            "c1 = 2.0",
+            "c1 = 20.0",
+            "invalid propeller.c1 = 20: expected 0 <= c1 <= 10",
+        ),
+        (
+            "xp_prime = -0.48",
+            "xp_prime = 0.48",
+            "invalid propeller.xp_prime = 0.48: expected -0.6 <= xp_prime <= 0",
+        ),
+        (
+            "c2_beta_neg = 1.1",
+            "c2_beta_neg = 1.1\nk_q = [0.5, 0.0, 0.0]",
+            "invalid propeller.k_q[0] = 0.5: expected 0 <= k_q[0] <= 0.2",
+        ),
+        (
+            "epsilon = 1.09",
+            "epsilon = 30.0",
+            "invalid rudder.epsilon = 30: expected 0.1 <= epsilon <= 3",
+        ),
+        (
+            "f_alpha = 2.747",
+            "f_alpha = 27.47",
+            "invalid rudder.f_alpha = 27.47: expected 0 <= f_alpha <= 7",
+        ),
+        (
+            "kappa = 0.50",
+            "kappa = nan",
+            "invalid rudder.kappa = NaN: expected 0 <= kappa <= 1",
+        ),
+        (
+            "xr_prime = -0.500",
+            "xr_prime = -0.2",
+            "invalid rudder.xr_prime = -0.2: expected -0.6 <= xr_prime <= -0.3",
+        ),
+    ] {
+        let e = build(base, from, to).unwrap_err().to_string();
+        assert_eq!(e, message, "{to}");
+    }
+    for (from, to) in [
+        ("x_rr = 0.011", "x_rr = 2.0"),
+        ("x_rr = 0.011", "x_rr = -2.0"),
+        ("y_vvv = -1.607", "y_vvv = -10.0"),
+        ("n_rrr = -0.013", "n_rrr = 10.0"),
+        ("r0_prime = 0.022", "r0_prime = 0.0"),
+        ("k_t = [0.2931,", "k_t = [1.0,"),
+        ("epsilon = 1.09", "epsilon = 3.0"),
+        ("f_alpha = 2.747", "f_alpha = 7.0"),
+        (
+            "c2_beta_neg = 1.1",
+            "c2_beta_neg = 1.1\nk_q = [0.2, -1.0, -1.0]",
+        ),
+        (
+            "c2_beta_neg = 1.1",
+            "c2_beta_neg = 1.1\nk_q = [0.0, 1.0, 1.0]",
+        ),
+    ] {
+        build(base, from, to).unwrap_or_else(|e| panic!("{to}: {e}"));
+    }
+    // K_T(0) = 0 is inside the range's closed end but pushes nothing: refused as before.
+    let e = build(base, "k_t = [0.2931,", "k_t = [0.0,").unwrap_err();
+    assert!(e.to_string().contains("k_t[0] > 0"), "{e}");
+    let emp = include_str!("../../../ships/kvlcc2-empirical.toml");
+    for (to, message) in [
+        (
+            "k_t = [0.3, -0.3, 2.5]",
+            "invalid propeller.k_t[2] = 2.5: expected -2 <= k_t[2] <= 2",
+        ),
+        (
+            "k_q = [0.3, -0.03, 0.0]",
+            "invalid propeller.k_q[0] = 0.3: expected 0 <= k_q[0] <= 0.2",
+        ),
+    ] {
+        let e = build(
+            emp,
+            "xp_prime = -0.48 ",
+            &format!("{to}\nxp_prime = -0.48 "),
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(e, message, "{to}");
+    }
+    // Every bundled ship loads at every scale it has.
+    for name in shipdyn::ship::built_in_names() {
+        let f = shipdyn::ShipFile::built_in(name).unwrap();
+        for scale in f.scale_names() {
+            f.build(scale)
+                .unwrap_or_else(|e| panic!("{name} {scale}: {e}"));
+        }
     }
 }
 

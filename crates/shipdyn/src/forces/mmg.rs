@@ -8,22 +8,51 @@
 use serde::Deserialize;
 
 use super::{Forces, HullModel, Motion, PropellerModel, PropellerState, RudderModel};
-use crate::error::{Error, Result};
+use crate::error::{short_number, Error, Result};
 use crate::ship::Particulars;
 use crate::state::Actuators;
 
-fn check_finite(block: &str, fields: &[(&str, f64)]) -> Result<()> {
-    for (name, v) in fields {
-        if !v.is_finite() {
+/// Every field within `[lo, hi]` (NaN and infinities fail), else an error naming the block,
+/// the field, the value and the range.
+pub(crate) fn check_ranges(block: &str, fields: &[(&str, f64, (f64, f64))]) -> Result<()> {
+    for &(name, v, (lo, hi)) in fields {
+        if !(v >= lo && v <= hi) {
             return Err(Error::invalid(
                 &format!("{block}.{name}"),
-                v,
-                "expected a finite number",
+                short_number(v),
+                &format!("expected {lo} <= {name} <= {hi}"),
             ));
         }
     }
     Ok(())
 }
+
+// Ship-file ranges of the MMG coefficients: physically generous, so that only a wild value
+// (another non-dimensionalisation, a slipped decimal point, 1e308) is refused, which used to
+// end as a diverged run. Based on the spread of published sets in this non-dimensionalisation
+// (MMG, origin at midship, L = Lpp): KVLCC2 (Yasukawa & Yoshimura 2015, Tables 1-4, the
+// bundled set), and the training ship Seiun Maru (C_B 0.51) and a Rhine motor ship (C_B 0.90,
+// L/B 9.6) from the Yoshimura & Masumoto (2012) database and regressions. Over those:
+// |Y'_v, Y'_r, N'_v, N'_r| <= 0.32, |X'_vv, X'_vr, X'_rr| <= 0.36 (0.355 the largest X'_rr
+// quoted for Seiun Maru), the third- and fourth-order terms <= 1.61 (Y'_vvv), m'_x 0.009-0.022,
+// m'_y 0.04-0.22, J'_z <= 0.011, R'_0 0.016-0.026, k_t = [0.29..0.40, -0.28..-0.40, -0.14..0],
+// C1 2, C2 1.1-1.6, t_R 0.34-0.39, a_H 0.24-0.41, x'_H -0.40..-0.46, epsilon 1.03-2.47,
+// kappa 0.48-0.68, l'_R -0.71..-0.95, gamma_R 0.31-0.64, f_alpha 2.45-2.88. Each range is 5 to
+// 10 times the largest published magnitude (the rudder and propeller factors, which have
+// physical limits, to those limits: a fraction in [0, 1], a position inside the hull aft of
+// midship, a lift slope below the 2 pi of thin-aerofoil theory, here 7).
+/// Largest |X'_vv|, |X'_vr|, |X'_rr| and first-order |Y'|, |N'| derivative accepted.
+pub const MAX_LOW_ORDER: f64 = 2.0;
+/// Largest |coefficient| of a third- or fourth-order hull term accepted.
+pub const MAX_HIGH_ORDER: f64 = 10.0;
+// The ranges as (lo, hi) pairs (constants, so that the validation below is one table).
+const LOW: (f64, f64) = (-MAX_LOW_ORDER, MAX_LOW_ORDER);
+const HIGH: (f64, f64) = (-MAX_HIGH_ORDER, MAX_HIGH_ORDER);
+const KT_SLOPE: (f64, f64) = (-2.0, 2.0);
+const KQ_SLOPE: (f64, f64) = (-1.0, 1.0);
+const AFT_OF_MIDSHIP: (f64, f64) = (-0.6, 0.0);
+const RUDDER_POSITION: (f64, f64) = (-0.6, -0.3);
+const RUDDER_LEVER: (f64, f64) = (-2.0, 0.0);
 
 /// MMG hull coefficients and added masses (all non-dimensional, MMG scaling above).
 #[derive(Debug, Clone, Deserialize)]
@@ -59,45 +88,31 @@ pub struct MmgHullCoefficients {
 impl MmgHullCoefficients {
     pub(crate) fn validate(&self) -> Result<()> {
         let c = self;
-        check_finite(
+        check_ranges(
             "hull",
             &[
-                ("mx_prime", c.mx_prime),
-                ("my_prime", c.my_prime),
-                ("jz_prime", c.jz_prime),
-                ("r0_prime", c.r0_prime),
-                ("x_vv", c.x_vv),
-                ("x_vr", c.x_vr),
-                ("x_rr", c.x_rr),
-                ("x_vvvv", c.x_vvvv),
-                ("y_v", c.y_v),
-                ("y_r", c.y_r),
-                ("y_vvv", c.y_vvv),
-                ("y_vvr", c.y_vvr),
-                ("y_vrr", c.y_vrr),
-                ("y_rrr", c.y_rrr),
-                ("n_v", c.n_v),
-                ("n_r", c.n_r),
-                ("n_vvv", c.n_vvv),
-                ("n_vvr", c.n_vvr),
-                ("n_vrr", c.n_vrr),
-                ("n_rrr", c.n_rrr),
+                ("mx_prime", c.mx_prime, (0.0, 0.2)),
+                ("my_prime", c.my_prime, (0.0, 2.0)),
+                ("jz_prime", c.jz_prime, (0.0, 0.2)),
+                ("r0_prime", c.r0_prime, (0.0, 0.2)),
+                ("x_vv", c.x_vv, LOW),
+                ("x_vr", c.x_vr, LOW),
+                ("x_rr", c.x_rr, LOW),
+                ("x_vvvv", c.x_vvvv, HIGH),
+                ("y_v", c.y_v, LOW),
+                ("y_r", c.y_r, LOW),
+                ("y_vvv", c.y_vvv, HIGH),
+                ("y_vvr", c.y_vvr, HIGH),
+                ("y_vrr", c.y_vrr, HIGH),
+                ("y_rrr", c.y_rrr, HIGH),
+                ("n_v", c.n_v, LOW),
+                ("n_r", c.n_r, LOW),
+                ("n_vvv", c.n_vvv, HIGH),
+                ("n_vvr", c.n_vvr, HIGH),
+                ("n_vrr", c.n_vrr, HIGH),
+                ("n_rrr", c.n_rrr, HIGH),
             ],
-        )?;
-        for (name, v) in [
-            ("mx_prime", c.mx_prime),
-            ("my_prime", c.my_prime),
-            ("jz_prime", c.jz_prime),
-        ] {
-            if v < 0.0 {
-                return Err(Error::invalid(
-                    &format!("hull.{name}"),
-                    v,
-                    "added mass must be >= 0",
-                ));
-            }
-        }
-        Ok(())
+        )
     }
 }
 
@@ -209,20 +224,38 @@ pub struct MmgPropeller {
 
 impl MmgPropeller {
     pub(crate) fn validate(&self) -> Result<()> {
-        check_finite(
+        let [k0, k1, k2] = self.k_t;
+        // K_T(0) = k0 is the bollard-pull thrust coefficient: a propeller that does not push
+        // at J = 0 can hold no speed (every approach speed would fail later, far from here).
+        if !(k0.is_finite() && k0 > 0.0) {
+            return Err(Error::invalid(
+                "propeller.k_t",
+                format!("[{k0}, {k1}, {k2}]"),
+                "expected K_T(J = 0) = k_t[0] > 0 (a propeller that pushes at bollard pull)",
+            ));
+        }
+        check_ranges(
             "propeller",
             &[
-                ("t_p", self.t_p),
-                ("w_p0", self.w_p0),
-                ("k_t[0]", self.k_t[0]),
-                ("k_t[1]", self.k_t[1]),
-                ("k_t[2]", self.k_t[2]),
-                ("xp_prime", self.xp_prime),
-                ("c1", self.c1),
-                ("c2_beta_pos", self.c2_beta_pos),
-                ("c2_beta_neg", self.c2_beta_neg),
+                ("k_t[0]", k0, (0.0, 1.0)),
+                ("k_t[1]", k1, KT_SLOPE),
+                ("k_t[2]", k2, KT_SLOPE),
+                ("xp_prime", self.xp_prime, AFT_OF_MIDSHIP),
+                ("c1", self.c1, (0.0, 10.0)),
+                ("c2_beta_pos", self.c2_beta_pos, (0.0, 5.0)),
+                ("c2_beta_neg", self.c2_beta_neg, (0.0, 5.0)),
             ],
         )?;
+        if let Some([q0, q1, q2]) = self.k_q {
+            check_ranges(
+                "propeller",
+                &[
+                    ("k_q[0]", q0, (0.0, 0.2)),
+                    ("k_q[1]", q1, KQ_SLOPE),
+                    ("k_q[2]", q2, KQ_SLOPE),
+                ],
+            )?;
+        }
         if !(0.0..1.0).contains(&self.t_p) {
             return Err(Error::invalid(
                 "propeller.t_p",
@@ -235,15 +268,6 @@ impl MmgPropeller {
                 "propeller.w_p0",
                 self.w_p0,
                 "expected 0 <= w_P0 < 1",
-            ));
-        }
-        // K_T(0) = k0 is the bollard-pull thrust coefficient: a propeller that does not push
-        // at J = 0 can hold no speed (every approach speed would fail later, far from here).
-        if self.k_t[0] <= 0.0 {
-            return Err(Error::invalid(
-                "propeller.k_t",
-                format!("[{}, {}, {}]", self.k_t[0], self.k_t[1], self.k_t[2]),
-                "expected K_T(J = 0) = k_t[0] > 0 (a propeller that pushes at bollard pull)",
             ));
         }
         Ok(())
@@ -310,29 +334,28 @@ pub struct MmgRudder {
 
 impl MmgRudder {
     pub(crate) fn validate(&self) -> Result<()> {
-        check_finite(
-            "rudder",
-            &[
-                ("t_r", self.t_r),
-                ("a_h", self.a_h),
-                ("xh_prime", self.xh_prime),
-                ("xr_prime", self.xr_prime),
-                ("epsilon", self.epsilon),
-                ("kappa", self.kappa),
-                ("lr_prime", self.lr_prime),
-                ("gamma_r_beta_neg", self.gamma_r_beta_neg),
-                ("gamma_r_beta_pos", self.gamma_r_beta_pos),
-                ("f_alpha", self.f_alpha),
-            ],
-        )?;
-        if self.f_alpha <= 0.0 {
+        if !(self.f_alpha.is_finite() && self.f_alpha > 0.0) {
             return Err(Error::invalid(
                 "rudder.f_alpha",
                 self.f_alpha,
                 "expected f_alpha > 0",
             ));
         }
-        Ok(())
+        check_ranges(
+            "rudder",
+            &[
+                ("t_r", self.t_r, (0.0, 0.9)),
+                ("a_h", self.a_h, (0.0, 1.0)),
+                ("xh_prime", self.xh_prime, AFT_OF_MIDSHIP),
+                ("xr_prime", self.xr_prime, RUDDER_POSITION),
+                ("epsilon", self.epsilon, (0.1, 3.0)),
+                ("kappa", self.kappa, (0.0, 1.0)),
+                ("lr_prime", self.lr_prime, RUDDER_LEVER),
+                ("gamma_r_beta_neg", self.gamma_r_beta_neg, (0.0, 2.0)),
+                ("gamma_r_beta_pos", self.gamma_r_beta_pos, (0.0, 2.0)),
+                ("f_alpha", self.f_alpha, (0.0, 7.0)),
+            ],
+        )
     }
 }
 

@@ -4,9 +4,10 @@
 use serde::Deserialize;
 
 use super::bseries::{bseries_cubic, BSERIES_KQ, BSERIES_KT};
+use super::check_range;
 use super::holtrop::HullForm;
-use super::{check_finite, check_range};
 use crate::error::{Error, Result};
+use crate::forces::mmg::check_ranges;
 use crate::forces::{Motion, PropellerModel, PropellerState};
 use crate::ship::Particulars;
 
@@ -131,9 +132,14 @@ impl EmpiricalPropeller {
         let zf = f64::from(z);
         let kt_poly = match f.k_t {
             Some(k) => {
-                check_finite(
+                // The MMG propeller's ranges (crates/shipdyn/src/forces/mmg.rs).
+                check_ranges(
                     "propeller",
-                    &[("k_t[0]", k[0]), ("k_t[1]", k[1]), ("k_t[2]", k[2])],
+                    &[
+                        ("k_t[0]", k[0], (0.0, 1.0)),
+                        ("k_t[1]", k[1], (-2.0, 2.0)),
+                        ("k_t[2]", k[2], (-2.0, 2.0)),
+                    ],
                 )?;
                 [k[0], k[1], k[2], 0.0]
             }
@@ -141,9 +147,13 @@ impl EmpiricalPropeller {
         };
         let kq_poly = match f.k_q {
             Some(k) => {
-                check_finite(
+                check_ranges(
                     "propeller",
-                    &[("k_q[0]", k[0]), ("k_q[1]", k[1]), ("k_q[2]", k[2])],
+                    &[
+                        ("k_q[0]", k[0], (0.0, 0.2)),
+                        ("k_q[1]", k[1], (-1.0, 1.0)),
+                        ("k_q[2]", k[2], (-1.0, 1.0)),
+                    ],
                 )?;
                 [k[0], k[1], k[2], 0.0]
             }
