@@ -36,6 +36,42 @@ fn bad_case_or_schedule_exits_2_naming_it() {
         ("N-idea", "0", &["--case", "N-ideal"][..]),
         ("N-ideal", "0,5,x", &["--schedule[2]"]),
         ("N-ideal", "0,5", &["needs 18 orders"]),
+        // An empty item is an error at its position, not skipped (it used to be dropped,
+        // shifting every later order by one hold).
+        (
+            "N-ideal",
+            "0,,0",
+            &["invalid --schedule[1] = \"\": an empty item"],
+        ),
+        (
+            "N-ideal",
+            ",0",
+            &["invalid --schedule[0] = \"\": an empty item"],
+        ),
+        (
+            "N-ideal",
+            "0 5, ,0",
+            &["invalid --schedule[2] = \"\": an empty item"],
+        ),
+        (
+            "N-ideal",
+            "0,5,",
+            &["invalid --schedule[2] = \"\": an empty item"],
+        ),
+        (
+            "N-ideal",
+            "  ",
+            &["invalid --schedule = \"  \": expected rudder orders"],
+        ),
+        // An order beyond the case's rudder bound (±35 deg here) is refused with its index.
+        (
+            "N-ideal",
+            "0,0,0,0,0,0,0,0,0,0,0,35.5,0,0,0,0,0,0",
+            &[
+                "schedule[11] = 35.5",
+                "expected a finite order within ±35 deg",
+            ],
+        ),
     ] {
         let o = shiproute(&[
             "evaluate",

@@ -440,3 +440,46 @@ fn every_writer_reports_a_full_disk_and_keeps_the_device() {
         );
     }
 }
+
+/// `trials` bounds what it writes: a 10 h record every 0.01 s (each flag within its range)
+/// would be 3.6 million rows per trial; the programme's total is at most 2 million samples,
+/// refused before anything is simulated or written, with the interval that would fit.
+#[test]
+fn trials_bound_the_rows_they_write() {
+    let out = tempfile::tempdir().unwrap();
+    let o = out.path().join("t");
+    let o = o.to_str().unwrap();
+    one_line_exit_2(
+        &[
+            "trials",
+            "--duration-s",
+            "36000",
+            "--sample-dt-s",
+            "0.01",
+            "--output",
+            o,
+        ],
+        "invalid --sample-dt-s = 0.01: the programme would record 14412004 samples (4 trials, \
+         144120 s in all, every 0.01 s); expected at most 2000000 (a sample interval >= 0.0721 \
+         s, or a shorter record)",
+    );
+    assert!(!Path::new(o).exists(), "nothing written");
+    // Two records of 10 h every 0.036 s: 1 000 001 samples each (the count is an upper bound:
+    // 36000/0.036 rounds above 10^6), just over the bound.
+    one_line_exit_2(
+        &[
+            "trials",
+            "--programme",
+            "turn:35,turn:-35",
+            "--approach-s",
+            "0",
+            "--duration-s",
+            "36000",
+            "--sample-dt-s",
+            "0.036",
+            "--output",
+            o,
+        ],
+        "the programme would record 2000004 samples (2 trials, 72000 s in all, every 0.036 s)",
+    );
+}

@@ -78,6 +78,43 @@ pub fn standard_programme(duration: f64) -> Vec<Manoeuvre> {
     ]
 }
 
+/// Most samples (CSV rows) one [`generate`] records over all its trials: 2 million rows are
+/// about 180 MB of CSV, and held in memory while they are generated. Within each flag's
+/// range, a 10 h record at 0.01 s used to give 3.6 million rows per trial.
+pub const MAX_SAMPLES: f64 = 2e6;
+
+/// Samples [`generate`] records for `programme` at `sample_dt` \[s\]: each manoeuvre's approach
+/// and record, one sample per step and one at the start (an upper bound: the run may end a
+/// sample short where the last step does not fit).
+pub fn sample_count(programme: &[Manoeuvre], sample_dt: f64) -> f64 {
+    programme
+        .iter()
+        .map(|m| ((m.approach + m.duration) / sample_dt).ceil() + 1.0)
+        .sum()
+}
+
+/// The check of [`MAX_SAMPLES`]: `Err` with the count and the smallest sample interval that
+/// would fit, for the caller to name its own setting.
+pub fn check_samples(programme: &[Manoeuvre], sample_dt: f64) -> std::result::Result<(), String> {
+    let rows = sample_count(programme, sample_dt);
+    if rows <= MAX_SAMPLES {
+        return Ok(());
+    }
+    let span: f64 = programme.iter().map(|m| m.approach + m.duration).sum();
+    // The smallest step whose count fits, with one extra sample per trial for the ends.
+    let fits = span / (MAX_SAMPLES - 2.0 * programme.len() as f64);
+    Err(format!(
+        "the programme would record {} samples ({} trials, {} s in all, every {} s); expected \
+         at most {} (a sample interval >= {} s, or a shorter record)",
+        shipdyn::error::short_number(rows),
+        programme.len(),
+        shipdyn::error::short_number(span),
+        shipdyn::error::short_number(sample_dt),
+        shipdyn::error::short_number(MAX_SAMPLES),
+        shipdyn::error::short_number((fits * 1e4).ceil() / 1e4)
+    ))
+}
+
 /// Simulates `ship` through `programme` and records each manoeuvre every `sample_dt` \[s\]
 /// with the noise of `sensors` (see the module documentation). Deterministic in `seed`.
 pub fn generate(
@@ -95,6 +132,8 @@ pub fn generate(
             "expected a step > 0",
         ));
     }
+    check_samples(programme, sample_dt)
+        .map_err(|reason| Error::setting("sample_dt_s", sample_dt, reason))?;
     let mut out = Vec::with_capacity(programme.len());
     for (k, m) in programme.iter().enumerate() {
         if !(m.approach >= 0.0 && m.duration > 0.0 && (m.approach + m.duration).is_finite()) {

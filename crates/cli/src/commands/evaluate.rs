@@ -24,25 +24,34 @@ pub struct EvaluateArgs {
     pub json: bool,
 }
 
-/// Parses `"5, -10 0,35"` into numbers; the error names the entry.
+/// Parses `"5, -10 0,35"` into numbers; the error names the entry. Items are separated by
+/// commas, spaces or both, and an empty item between two commas (`0,,0`, or a comma at either
+/// end) is an error naming its position, rather than being skipped: a dropped order would
+/// shift every later order by one hold.
 fn parse_schedule(text: &str) -> Result<Vec<f64>, Failure> {
-    let mut out = Vec::new();
-    for (i, tok) in text
-        .split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|t| !t.is_empty())
-        .enumerate()
-    {
-        let v: f64 = tok.parse().map_err(|_| {
-            Failure::Input(anyhow::anyhow!(
-                "invalid --schedule[{i}] = {tok:?}: expected a number of degrees"
-            ))
-        })?;
-        out.push(v);
-    }
-    if out.is_empty() {
+    if text.trim().is_empty() {
         return Err(Failure::Input(anyhow::anyhow!(
             "invalid --schedule = {text:?}: expected rudder orders in degrees, e.g. 0,5,-10"
         )));
+    }
+    let mut out = Vec::new();
+    for item in text.split(',') {
+        let i = out.len();
+        if item.trim().is_empty() {
+            return Err(Failure::Input(anyhow::anyhow!(
+                "invalid --schedule[{i}] = \"\": an empty item (two commas with nothing between, \
+                 or a comma at an end); expected a number of degrees"
+            )));
+        }
+        for tok in item.split_whitespace() {
+            let i = out.len();
+            let v: f64 = tok.parse().map_err(|_| {
+                Failure::Input(anyhow::anyhow!(
+                    "invalid --schedule[{i}] = {tok:?}: expected a number of degrees"
+                ))
+            })?;
+            out.push(v);
+        }
     }
     Ok(out)
 }

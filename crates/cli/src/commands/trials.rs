@@ -149,6 +149,12 @@ pub fn run(a: TrialsArgs) -> Result<(), Failure> {
     };
     let programme = parse_programme(&a.programme, a.approach_s, a.duration_s)
         .map_err(|e| Failure::Input(anyhow!("invalid --programme: {e}")))?;
+    identify::synth::check_samples(&programme, a.sample_dt_s).map_err(|e| {
+        Failure::Input(anyhow!(
+            "invalid --sample-dt-s = {}: {e}",
+            shipdyn::error::short_number(a.sample_dt_s)
+        ))
+    })?;
     let ship = front::ship::load(&a.ship, a.scale.name())?;
     let rmax = rad_to_deg(ship.particulars.rudder_max);
     for m in &programme {
