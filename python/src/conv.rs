@@ -14,12 +14,12 @@ use shipdyn::trajectory::Trajectory;
 use crate::errors::{front_err, input_error, shipdyn_err};
 use crate::ship::Ship;
 
-/// Any real array-like (list, tuple, numpy array of bool/int/uint/float, scalar when
-/// `allow_scalar`) as a vector of finite `f64`; `name` (with its unit) appears in errors.
-///
-/// Rejected: complex, string or object dtypes (`TypeError`); more than one dimension, a 0-d
-/// value where an array is required, or a NaN/infinite element (`InputError`, a `ValueError`).
-pub fn f64_vec(obj: &Bound<'_, PyAny>, name: &str, allow_scalar: bool) -> PyResult<Vec<f64>> {
+/// `obj` (an array of any real dtype: bool, integer or float, or a list) as a float64 array
+/// of any shape; other dtypes are a TypeError naming `name`. Values are not checked.
+pub fn f64_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
     let np = obj.py().import("numpy")?;
     let arr = np.call_method1("asarray", (obj,))?;
     let kind = arr.getattr("dtype")?.getattr("kind")?.extract::<String>()?;
@@ -29,8 +29,16 @@ pub fn f64_vec(obj: &Bound<'_, PyAny>, name: &str, allow_scalar: bool) -> PyResu
             "{name}: expected real numbers, got an array of dtype {dtype}"
         )));
     }
-    let arr = arr.call_method1("astype", ("float64",))?;
-    let arr: PyReadonlyArrayDyn<'_, f64> = arr.extract()?;
+    arr.call_method1("astype", ("float64",))?.extract()
+}
+
+/// Any real array-like (list, tuple, numpy array of bool/int/uint/float, scalar when
+/// `allow_scalar`) as a vector of finite `f64`; `name` (with its unit) appears in errors.
+///
+/// Rejected: complex, string or object dtypes (`TypeError`); more than one dimension, a 0-d
+/// value where an array is required, or a NaN/infinite element (`InputError`, a `ValueError`).
+pub fn f64_vec(obj: &Bound<'_, PyAny>, name: &str, allow_scalar: bool) -> PyResult<Vec<f64>> {
+    let arr = f64_array(obj, name)?;
     match arr.ndim() {
         1 => {}
         0 if allow_scalar => {}

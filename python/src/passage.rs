@@ -9,12 +9,12 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use numpy::{ndarray, IntoPyArray, PyArray1, PyArrayDyn, PyReadonlyArrayDyn};
+use numpy::{ndarray, IntoPyArray, PyArray1, PyArrayDyn};
 use passage::Scenario;
 use pyo3::prelude::*;
 use rayon::prelude::*;
 
-use crate::conv::{f64_vec, to_py, trajectory_dict};
+use crate::conv::{f64_array, f64_vec, to_py, trajectory_dict};
 use crate::errors::{input_error, scenario_err, simulation_error};
 
 /// The passage objective of one case of a scenario.
@@ -24,7 +24,8 @@ use crate::errors::{input_error, scenario_err, simulation_error};
 /// orders, one per hold), rudder_max_deg, lattice_deg, hold_s. cost(x) [m s] of the orders x
 /// [deg]; cost_batch(X, threads=None) for an array of schedules along its last axis, in parallel
 /// without the GIL; simulate(x) the result row and trajectory; pilot_start() the helmsman's
-/// schedule. A bad scenario, case or schedule raises InputError.
+/// schedule. A bad scenario, case or schedule (one with an order beyond rudder_max_deg
+/// included) raises InputError.
 #[pyclass(module = "shiproute._core", frozen)]
 pub struct Passage {
     sc: Arc<Scenario>,
@@ -42,6 +43,25 @@ impl Passage {
             )));
         }
         Ok(())
+    }
+
+    /// Orders beyond the case's rudder bound are not a schedule of this case (`simulate` and
+    /// `shiproute evaluate` refuse them too; `cost` used to evaluate them as given, with only
+    /// the ship's own rudder limit applying): an `InputError` naming the index, the value and
+    /// the bound. `at` writes the index of flat position `i`.
+    fn check_bound(&self, x: &[f64], at: impl Fn(usize) -> String) -> PyResult<()> {
+        let case = &self.sc.cases[self.case];
+        let m = case.rudder_max_deg;
+        match x.iter().position(|v| v.abs() > m) {
+            None => Ok(()),
+            Some(i) => Err(input_error(format!(
+                "{} = {}: expected an order within ±{m} deg, the rudder bound of case {} \
+                 (clip a search to it, e.g. scipy's bounds=[(-{m}, {m})] * orders)",
+                at(i),
+                shipdyn::error::short_number(x[i]),
+                case.name
+            ))),
+        }
     }
 }
 
@@ -96,30 +116,34 @@ impl Passage {
         self.sc.raw.control.hold_s
     }
 
-    /// Cost [m s] of the rudder orders x [deg] (orders are used as given; the ship's own
-    /// rudder limit applies).
+    /// Cost [m s] of the rudder orders x [deg], each within the case's rudder bound
+    /// (`rudder_max_deg`; an order beyond it raises InputError).
     fn cost(&self, py: Python<'_>, x: &Bound<'_, PyAny>) -> PyResult<f64> {
         let x = f64_vec(x, "x [deg]", false)?;
         self.check(&x, "x")?;
+        self.check_bound(&x, |i| format!("x[{i}]"))?;
         let sc = &self.sc;
         let case = &sc.cases[self.case];
         Ok(py.detach(|| sc.passage(case).cost(&x)))
     }
 
-    /// Costs [m s] of the schedules along the last axis of X [deg] (shape (..., orders); the
-    /// result has the leading shape, a 0-d array for one schedule), evaluated in parallel on
-    /// `threads` workers (default: all cores) without the GIL; the values do not depend on
-    /// threads.
+    /// Costs [m s] of the schedules along the last axis of X [deg] (shape (..., orders), any
+    /// real dtype, converted to float64; the result has the leading shape, a 0-d array for one
+    /// schedule), evaluated in parallel on `threads` workers (default: all cores) without the
+    /// GIL; the values do not depend on threads. Every order within the case's rudder bound.
     #[pyo3(signature = (x, threads = None))]
     fn cost_batch<'py>(
         &self,
         py: Python<'py>,
-        x: PyReadonlyArrayDyn<'py, f64>,
+        x: &Bound<'py, PyAny>,
         threads: Option<i64>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         // The same range and message as every `threads=` (a negative count used to be an
         // OverflowError of the argument conversion).
         let threads = front::threads("threads", threads).map_err(crate::errors::front_err)?;
+        // Integer, float32 or bool arrays (and lists) are converted, as `simulate` converts
+        // them (they used to be pyo3's two-line "type mismatch" TypeError).
+        let x = f64_array(x, "X [deg]")?;
         let a = x.as_array();
         let shape = a.shape().to_vec();
         if shape.last() != Some(&self.orders) {
@@ -131,7 +155,7 @@ impl Passage {
         let lead = &shape[..shape.len() - 1];
         // Row-major copy: schedule i is flat[i * orders..(i + 1) * orders].
         let flat: Vec<f64> = a.iter().copied().collect();
-        if let Some(p) = flat.iter().position(|v| !v.is_finite()) {
+        let index = |p: usize| {
             let mut idx = Vec::with_capacity(shape.len());
             let mut rest = p;
             for d in shape.iter().rev() {
@@ -140,8 +164,12 @@ impl Passage {
             }
             idx.reverse();
             let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
-            return Err(input_error(format!("X[{}] is not finite", idx.join(", "))));
+            format!("X[{}]", idx.join(", "))
+        };
+        if let Some(p) = flat.iter().position(|v| !v.is_finite()) {
+            return Err(input_error(format!("{} is not finite", index(p))));
         }
+        self.check_bound(&flat, index)?;
         let sc = &self.sc;
         let case = &sc.cases[self.case];
         let n = self.orders;

@@ -95,3 +95,45 @@ def test_bad_input_raises_input_error():
         p.cost_batch(bad)
     with pytest.raises(shiproute.InputError, match="schedule\\[0\\]"):
         p.simulate([90.0] + [0.0] * 17)
+
+
+def test_orders_beyond_the_case_bound_are_input_errors():
+    # An order beyond rudder_max_deg is not a schedule of the case: cost and cost_batch refuse
+    # it as simulate and `shiproute evaluate` do (cost used to evaluate it as given). The bound
+    # itself is a valid order.
+    p = shiproute.Passage(SMALL, "N-ideal-20")
+    m = p.rudder_max_deg
+    assert m == 20.0
+    x = np.zeros(18)
+    x[4], x[5] = m, -m
+    assert np.isfinite(p.cost(x))
+    x[4] = m + 0.5
+    with pytest.raises(
+        shiproute.InputError,
+        match=r"^x\[4\] = 20\.5: expected an order within ±20 deg, the rudder bound of case N-ideal-20 ",
+    ):
+        p.cost(x)
+    X = np.zeros((2, 3, 18))
+    X[1, 2, 7] = -21.0
+    with pytest.raises(shiproute.InputError, match=r"^X\[1, 2, 7\] = -21: expected an order within ±20 deg"):
+        p.cost_batch(X)
+    with pytest.raises(shiproute.InputError, match=r"schedule\[4\] = 20\.5"):
+        p.simulate(x)
+
+
+def test_cost_batch_converts_integer_and_float32_arrays():
+    # Integer and float32 schedules are converted to float64, as simulate converts them (they
+    # used to be pyo3's two-line "type mismatch" TypeError).
+    p = shiproute.Passage(SMALL, "N-ideal-20")
+    X = np.random.default_rng(3).integers(-4, 5, size=(3, 18)) * 5
+    want = p.cost_batch(X.astype(np.float64), threads=1)
+    for dtype in (np.int64, np.int32, np.float32):
+        got = p.cost_batch(X.astype(dtype), threads=1)
+        assert got.dtype == np.float64 and (got == want).all(), dtype
+    assert (p.cost_batch(X.tolist(), threads=1) == want).all()
+    assert float(p.cost_batch(np.zeros(18, dtype=bool))) == p.cost(np.zeros(18))
+    # A float32 that is not an integer is its float64 value.
+    x32 = np.full(18, 2.1, dtype=np.float32)
+    assert float(p.cost_batch(x32)) == p.cost(x32.astype(np.float64))
+    with pytest.raises(TypeError, match=r"X \[deg\]: expected real numbers, got an array of dtype <U1"):
+        p.cost_batch(np.array([["a"] * 18]))

@@ -95,11 +95,13 @@ class Passage:
     def hold_s(self) -> float:
         """Each order is held this long [s]."""
     def cost(self, x: ArrayLike) -> float:
-        """Cost [m s] of the rudder orders ``x`` [deg]."""
-    def cost_batch(self, x: npt.NDArray[np.float64], threads: Optional[int] = None) -> npt.NDArray[np.float64]:
+        """Cost [m s] of the rudder orders ``x`` [deg], each within ``rudder_max_deg`` (an
+        order beyond the case's bound raises InputError naming its index)."""
+    def cost_batch(self, x: ArrayLike, threads: Optional[int] = None) -> npt.NDArray[np.float64]:
         """Costs [m s] of the schedules along the last axis of ``x`` [deg], shape
-        (..., orders); the result has the leading shape (0-d for one schedule). In parallel
-        without the GIL; the values do not depend on ``threads``."""
+        (..., orders), any real dtype (converted to float64), every order within
+        ``rudder_max_deg``; the result has the leading shape (0-d for one schedule). In
+        parallel without the GIL; the values do not depend on ``threads``."""
     def simulate(self, x: ArrayLike) -> Dict[str, Any]:
         """The ``shiproute evaluate --json`` row of ``x`` [deg] plus "trajectory"."""
     def pilot_start(self) -> npt.NDArray[np.float64]:
