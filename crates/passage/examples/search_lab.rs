@@ -21,6 +21,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         cma_runs: sc.raw.optimizer.cma_runs,
         ils_chains: sc.raw.optimizer.ils_chains,
         max_evals: sc.raw.optimizer.max_evals,
+        beam_fraction: sc.raw.optimizer.beam_fraction,
+        state_beam_fraction: sc.raw.optimizer.state_beam_fraction,
+        state_beam: optim::StateBeam {
+            cell_scale: sc.raw.optimizer.state_beam_cell_scale,
+            ..optim::StateBeam::default()
+        },
         ..Portfolio::default()
     };
     let mut cases: Vec<String> = sc.cases.iter().map(|c| c.name.clone()).collect();

@@ -156,6 +156,19 @@ pub struct OptimizerSection {
     /// shorter ones on the Bosporus matrix).
     #[serde(default = "default_ils_chains")]
     pub ils_chains: usize,
+    /// Portfolio: share of the budget (less the polish reserve) for the beam searches over the
+    /// holds, one per base policy, in `[0, 1]`. Default 0.25.
+    #[serde(default = "default_beam_fraction")]
+    pub beam_fraction: f64,
+    /// Portfolio: share of the budget (less the polish reserve) for the state beam (the
+    /// dominance DP over hold prefixes, `optim::StateBeam`), in `[0, 1 - beam_fraction]`.
+    /// Default 0 (off; `scenarios/bosporus.toml` sets it).
+    #[serde(default)]
+    pub state_beam_fraction: f64,
+    /// Portfolio: the state beam's cell sizes as a multiple of the passage's
+    /// (`passage::objective::STATE_CELLS`), in `(0, 1000]`. Default 1.
+    #[serde(default = "default_cell_scale")]
+    pub state_beam_cell_scale: f64,
 }
 
 /// One entry of `optimizer.starts` (the kit's start points).
@@ -173,6 +186,9 @@ impl Default for OptimizerSection {
             seed: 0,
             cma_runs: default_cma_runs(),
             ils_chains: default_ils_chains(),
+            beam_fraction: default_beam_fraction(),
+            state_beam_fraction: 0.0,
+            state_beam_cell_scale: default_cell_scale(),
         }
     }
 }
@@ -200,6 +216,12 @@ fn default_cma_runs() -> usize {
 }
 fn default_ils_chains() -> usize {
     1
+}
+fn default_beam_fraction() -> f64 {
+    0.25
+}
+fn default_cell_scale() -> f64 {
+    1.0
 }
 
 /// `[condition.KEY]`: uniform wind, current and waves (the boundary's schema and ranges).

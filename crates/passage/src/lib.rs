@@ -422,6 +422,31 @@ impl Scenario {
                 &format!("expected at most {MAX_EVALS} evaluations per method and start"),
             ));
         }
+        let o = &raw.optimizer;
+        if !(0.0..=1.0).contains(&o.beam_fraction) {
+            return Err(bad(
+                "optimizer.beam_fraction",
+                &o.beam_fraction,
+                "expected a share in [0, 1]",
+            ));
+        }
+        if !(o.state_beam_fraction >= 0.0 && o.state_beam_fraction <= 1.0 - o.beam_fraction) {
+            return Err(bad(
+                "optimizer.state_beam_fraction",
+                &o.state_beam_fraction,
+                &format!(
+                    "expected a share in [0, 1 - optimizer.beam_fraction] = [0, {}]",
+                    1.0 - o.beam_fraction
+                ),
+            ));
+        }
+        if !(o.state_beam_cell_scale > 0.0 && o.state_beam_cell_scale <= 1000.0) {
+            return Err(bad(
+                "optimizer.state_beam_cell_scale",
+                &o.state_beam_cell_scale,
+                "expected a factor in (0, 1000]",
+            ));
+        }
         let hj = raw.optimizer.hj_initial_step_deg / raw.control.lattice_deg;
         if !(hj >= 1.0 && (hj - hj.round()).abs() < 1e-9) {
             return Err(bad(
@@ -881,6 +906,12 @@ impl Scenario {
                     random_starts: random,
                     cma_runs: o.cma_runs,
                     ils_chains: o.ils_chains,
+                    beam_fraction: o.beam_fraction,
+                    state_beam_fraction: o.state_beam_fraction,
+                    state_beam: optim::StateBeam {
+                        cell_scale: o.state_beam_cell_scale,
+                        ..optim::StateBeam::default()
+                    },
                     ..optim::Portfolio::default()
                 };
                 let st: Vec<optim::Start> = starts

@@ -166,6 +166,18 @@ fn bad_scenarios_name_file_field_and_value() {
             "case[0].max_evals = 0",
         ),
         (
+            good.replace("[optimizer]", "[optimizer]\nbeam_fraction = 1.5"),
+            "optimizer.beam_fraction = 1.5",
+        ),
+        (
+            good.replace("[optimizer]", "[optimizer]\nstate_beam_fraction = 0.8"),
+            "optimizer.state_beam_fraction = 0.8: expected a share in [0, 1 - optimizer.beam_fraction] = [0, 0.75]",
+        ),
+        (
+            good.replace("[optimizer]", "[optimizer]\nstate_beam_cell_scale = 0.0"),
+            "optimizer.state_beam_cell_scale = 0",
+        ),
+        (
             good.replace("condition = \"moderate\"", "condition = \"storm\""),
             "no such condition",
         ),
