@@ -545,6 +545,10 @@ impl Envelope {
         let mut base_sc = passage::load::load(&base_path)
             .map_err(EnvelopeError::Located)?
             .scenario;
+        // The sweep's points search without the base's state beam (`optimizer.
+        // state_beam_fraction`, set by scenarios/bosporus.toml for the 40 000-evaluation
+        // matrix): the envelope's figures and verdicts were measured without it.
+        base_sc.raw.optimizer.state_beam_fraction = 0.0;
         if let Some(m) = raw.max_evals {
             if m == 0 {
                 return Err(bad("max_evals", &0, "expected at least 1 evaluation"));
