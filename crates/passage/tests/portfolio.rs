@@ -10,11 +10,20 @@ const BASE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data");
 
 /// The small scenario with the portfolio, a 20° twin of N-ideal-35 and the given starts.
 fn scenario(starts: &str, budget: usize) -> Result<Scenario, passage::ScenarioError> {
+    scenario_with(starts, budget, "")
+}
+
+/// [`scenario`] with `extra` lines in `[optimizer]`.
+fn scenario_with(
+    starts: &str,
+    budget: usize,
+    extra: &str,
+) -> Result<Scenario, passage::ScenarioError> {
     let text = std::fs::read_to_string(Path::new(BASE).join("bosporus_small.toml")).unwrap();
     let (head, tail) = text.split_once("[optimizer]").unwrap();
     let rest = &tail[tail.find("\n[").unwrap()..];
     let text = format!(
-        "{head}[optimizer]\nmethods = [\"portfolio\"]\nmax_evals = {budget}\nhj_initial_step_deg = 10.0\nstarts = {starts}\nseed = 3\ncma_runs = 1\nils_chains = 2\n{rest}\n[[case]]\npassage = \"N\"\ncondition = \"ideal\"\nrudder_max_deg = 20.0\n"
+        "{head}[optimizer]\nmethods = [\"portfolio\"]\nmax_evals = {budget}\nhj_initial_step_deg = 10.0\nstarts = {starts}\nseed = 3\ncma_runs = 1\nils_chains = 2\n{extra}{rest}\n[[case]]\npassage = \"N\"\ncondition = \"ideal\"\nrudder_max_deg = 20.0\n"
     );
     Scenario::from_toml_str(&text, "portfolio.toml", Path::new(BASE))
 }
@@ -130,4 +139,39 @@ fn schedule_starts_and_bad_starts() {
     assert!(e.contains("schedule[4]") && e.contains("±20"), "{e}");
     // The quick budget replaces max_evals.
     assert_eq!(sc.clone().quick().raw.optimizer.max_evals, 1500);
+}
+
+/// The bundled scenario's search (beams on 10 %, the state beam on 15 %, cells 5×) through
+/// the scenario keys: bit-identical for 1 and 2 threads, within budget, a `state-beam` run
+/// among the runs, never worse than the zero start.
+#[test]
+fn portfolio_with_the_state_beam_from_the_scenario_keys() {
+    let sc = scenario_with(
+        r#"["zero", "pilot"]"#,
+        1_500,
+        "beam_fraction = 0.1\nstate_beam_fraction = 0.15\nstate_beam_cell_scale = 5.0\n",
+    )
+    .unwrap();
+    let a = in_pool(1, || sc.run().unwrap());
+    let b = in_pool(2, || sc.run().unwrap());
+    for (x, y) in a.iter().zip(&b) {
+        let (mut rx, mut ry) = (x.result.clone(), y.result.clone());
+        rx.wall_s = 0.0;
+        ry.wall_s = 0.0;
+        assert_eq!(rx, ry);
+    }
+    let plain = scenario(r#"["zero", "pilot"]"#, 1_500).unwrap();
+    let p = in_pool(2, || plain.run().unwrap());
+    for (r, q) in a.iter().zip(&p) {
+        assert!(r.result.evaluations <= 1_500, "{}", r.result.evaluations);
+        assert!(
+            r.convergence.iter().any(|t| t.method == "state-beam"),
+            "{}: no state-beam trace",
+            r.result.name
+        );
+        assert!(!q.convergence.iter().any(|t| t.method == "state-beam"));
+        let case = sc.case(&r.result.name).unwrap();
+        let zero = vec![0.0; sc.passage(case).orders()];
+        assert!(r.result.cost <= sc.passage(case).cost(&zero));
+    }
 }
