@@ -545,10 +545,15 @@ impl Envelope {
         let mut base_sc = passage::load::load(&base_path)
             .map_err(EnvelopeError::Located)?
             .scenario;
-        // The sweep's points search without the base's state beam (`optimizer.
-        // state_beam_fraction`, set by scenarios/bosporus.toml for the 40 000-evaluation
-        // matrix): the envelope's figures and verdicts were measured without it.
-        base_sc.raw.optimizer.state_beam_fraction = 0.0;
+        // The sweep's points search with the portfolio's own beam shares, not the base's
+        // (scenarios/bosporus.toml sets `beam_fraction`, `state_beam_fraction` and
+        // `state_beam_cell_scale` for its 40 000-evaluation matrix): the envelope's
+        // 3 000-evaluation points, figures and verdicts were measured with the defaults.
+        let shares = passage::file::OptimizerSection::default();
+        let opt = &mut base_sc.raw.optimizer;
+        opt.beam_fraction = shares.beam_fraction;
+        opt.state_beam_fraction = shares.state_beam_fraction;
+        opt.state_beam_cell_scale = shares.state_beam_cell_scale;
         if let Some(m) = raw.max_evals {
             if m == 0 {
                 return Err(bad("max_evals", &0, "expected at least 1 evaluation"));

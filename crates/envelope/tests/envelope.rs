@@ -72,6 +72,16 @@ fn bundled_envelope_loads() {
     assert_eq!(env.lines().len(), 72);
     assert_eq!(env.shared_points(), 63);
     assert_eq!(env.tasks().len(), 9);
+    // The points search with the portfolio's default beam shares, whatever the base
+    // scenario sets for its own 40 000-evaluation matrix (bosporus.toml: beams 0.1, state
+    // beam 0.15): the envelope's figures were measured with these.
+    let defaults = passage::file::OptimizerSection::default();
+    for ship in &env.ships {
+        let o = &ship.scenario.raw.optimizer;
+        assert_eq!(o.beam_fraction, defaults.beam_fraction, "{}", ship.name);
+        assert_eq!(o.state_beam_fraction, 0.0, "{}", ship.name);
+        assert_eq!(o.state_beam_cell_scale, defaults.state_beam_cell_scale);
+    }
 }
 
 #[test]
