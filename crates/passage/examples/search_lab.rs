@@ -36,6 +36,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut budget_given = false;
     let mut record: Option<String> = None;
     let mut dp: Option<usize> = None;
+    let mut dp_start: Vec<f64> = Vec::new();
     let mut cells: Option<[f64; 7]> = None;
     let mut ctg: Option<f64> = None;
     let args: Vec<String> = args.collect();
@@ -95,6 +96,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             // The state beam alone with this budget (no starts): cost, equivalents, cells.
             "dp" => dp = Some(v.parse()?),
+            // A start of the DP-alone run (degrees per hold, comma-separated): with
+            // `sb_radius=` the DP searches that schedule's neighbourhood.
+            "dp_start" => dp_start = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?,
             "ctg" => ctg = Some(v.parse()?),
             // The passage's state cells (7 sizes, see passage::objective::STATE_CELLS).
             "state_cells" => {
@@ -176,7 +180,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 ..pf.state_beam.clone()
             };
             let t0 = Instant::now();
-            let r = sb.minimize(&p, &grid, &[])?;
+            let from: Vec<Vec<f64>> = if dp_start.is_empty() {
+                Vec::new()
+            } else {
+                vec![dp_start.clone()]
+            };
+            let r = sb.minimize(&p, &grid, &from)?;
             let deg: Vec<i64> = r.x.iter().map(|v| v.round() as i64).collect();
             println!(
                 "{name:<28} dp cost {:>9.1} evals {:>6} cells {:>5} merged {} capped {} wall {:.2}s\n    {deg:?}",
