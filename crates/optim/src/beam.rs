@@ -207,22 +207,7 @@ impl BeamSearch {
             ));
         }
         let n = problem.stages();
-        if grid.dim() != n {
-            return Err(Error::invalid(
-                "grid",
-                format!("{} variables", grid.dim()),
-                format!("the problem has {n} stages"),
-            ));
-        }
-        for (i, x) in starts.iter().enumerate() {
-            if x.len() != n {
-                return Err(Error::invalid(
-                    format!("starts[{i}]"),
-                    format!("{} variables", x.len()),
-                    format!("the problem has {n} stages"),
-                ));
-            }
-        }
+        check_stages(n, grid, starts)?;
         let budget = self.max_evals as u64 * n.max(1) as u64;
         let mut spent: u64 = 0;
         let equiv = |s: u64| s.div_ceil(n.max(1) as u64) as usize;
@@ -363,6 +348,27 @@ impl BeamSearch {
             trace,
         })
     }
+}
+
+/// The lattice and every start have one variable per stage of a problem with `n` stages.
+pub(crate) fn check_stages(n: usize, grid: &Grid, starts: &[Vec<f64>]) -> Result<(), Error> {
+    if grid.dim() != n {
+        return Err(Error::invalid(
+            "grid",
+            format!("{} variables", grid.dim()),
+            format!("the problem has {n} stages"),
+        ));
+    }
+    for (i, x) in starts.iter().enumerate() {
+        if x.len() != n {
+            return Err(Error::invalid(
+                format!("starts[{i}]"),
+                format!("{} variables", x.len()),
+                format!("the problem has {n} stages"),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Completes `prefix` (stages `..k` simulated into `cp`) by the base policy; returns the cost,

@@ -610,16 +610,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                     s.first_improvement,
                 );
                 self.elite.offer(&y, fy);
-                if fy < self.fb {
-                    self.xb = y.clone();
-                    self.fb = fy;
-                    self.ex = y.clone();
-                    self.fex = fy;
-                    self.ex_at = self.ev.evals;
-                    self.x = y;
-                    self.fx = fy;
-                    self.since = 0;
-                }
+                self.adopt(&y, fy);
             }
         }
         self.sync_best(grid);
@@ -642,6 +633,23 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             self.fex = fx;
             self.ex_at = self.ev.evals;
             self.since = 0;
+        }
+    }
+
+    /// Keeps `y` (cost `fy`) as the chain's best and as its episode's best point where it is
+    /// better than them; returns whether it is a new episode best.
+    fn keep_best(&mut self, y: &[i64], fy: f64) -> bool {
+        if fy < self.fb {
+            self.xb = y.to_vec();
+            self.fb = fy;
+        }
+        if fy < self.fex {
+            self.ex = y.to_vec();
+            self.fex = fy;
+            self.ex_at = self.ev.evals;
+            true
+        } else {
+            false
         }
     }
 
@@ -668,15 +676,8 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                 &mut self.active,
                 s.first_improvement,
             );
-            if self.fx < self.fb {
-                self.xb = self.x.clone();
-                self.fb = self.fx;
-            }
-            if self.fx < self.fex {
-                self.ex = self.x.clone();
-                self.fex = self.fx;
-                self.ex_at = self.ev.evals;
-            }
+            let (x, fx) = (self.x.clone(), self.fx);
+            self.keep_best(&x, fx);
             if ok.is_none() {
                 self.sync_best(grid);
                 return;
@@ -705,14 +706,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             if !done {
                 self.elite.offer(&y, fy);
             }
-            if fy < self.fb {
-                self.xb = y.clone();
-                self.fb = fy;
-            }
-            if fy < self.fex {
-                self.ex = y.clone();
-                self.fex = fy;
-                self.ex_at = self.ev.evals;
+            if self.keep_best(&y, fy) {
                 self.since = 0;
             } else {
                 self.since += 1;
@@ -792,15 +786,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             &mut self.active,
             s.first_improvement,
         );
-        if fy < self.fb {
-            self.xb = y.clone();
-            self.fb = fy;
-        }
-        if fy < self.fex {
-            self.ex = y.clone();
-            self.fex = fy;
-            self.ex_at = self.ev.evals;
-        }
+        self.keep_best(&y, fy);
         self.x = y;
         self.fx = fy;
         r

@@ -34,7 +34,7 @@
 
 use rayon::prelude::*;
 
-use crate::beam::Sequential;
+use crate::beam::{check_stages, Sequential};
 use crate::eval::sanitize;
 use crate::grid::Grid;
 use crate::Error;
@@ -243,22 +243,7 @@ impl StateBeam {
             }
         }
         let n = problem.stages();
-        if grid.dim() != n {
-            return Err(Error::invalid(
-                "grid",
-                format!("{} variables", grid.dim()),
-                format!("the problem has {n} stages"),
-            ));
-        }
-        for (i, x) in starts.iter().enumerate() {
-            if x.len() != n {
-                return Err(Error::invalid(
-                    format!("starts[{i}]"),
-                    format!("{} variables", x.len()),
-                    format!("the problem has {n} stages"),
-                ));
-            }
-        }
+        check_stages(n, grid, starts)?;
         let nn = n.max(1) as u64;
         let equiv = |s: u64| s.div_ceil(nn) as usize;
         let h = grid.spacing;
