@@ -22,6 +22,18 @@ pub fn polish_neighbourhood(n: usize) -> usize {
     4 * n + 16 * n * n.saturating_sub(1) / 2
 }
 
+/// Index of the first smallest of `vals` that is below `bound` (`None` if none is). The
+/// evaluator's values are sanitised (never NaN), so ties go to the earlier candidate.
+fn first_min_below(vals: &[f64], bound: f64) -> Option<usize> {
+    let mut best: Option<usize> = None;
+    for (k, &v) in vals.iter().enumerate() {
+        if v < best.map_or(bound, |b| vals[b]) {
+            best = Some(k);
+        }
+    }
+    best
+}
+
 /// Best-improvement descent over all single moves and then all pair moves of ±1 and ±2
 /// lattice spacings, until none improves: the point is then **certified** locally optimal on
 /// the lattice for that neighbourhood (`certified` in [`PolishResult`]). Singles are tried
@@ -165,13 +177,7 @@ where
                     return (x, fx, false, moves);
                 }
             };
-            let mut best: Option<usize> = None;
-            for (k, &v) in vals.iter().enumerate() {
-                if v < best.map_or(fx, |b| vals[b]) {
-                    best = Some(k);
-                }
-            }
-            if let Some(b) = best {
+            if let Some(b) = first_min_below(&vals, fx) {
                 x = cand.swap_remove(b);
                 fx = vals[b];
                 moves += 1;
@@ -369,11 +375,7 @@ where
         } else {
             let pts: Vec<Vec<f64>> = cand.iter().map(|y| grid.real(y)).collect();
             vals = ev.eval_batch(&pts).ok()?;
-            for (k, &v) in vals.iter().enumerate() {
-                if v < best.map_or(*fx, |b| vals[b]) {
-                    best = Some(k);
-                }
-            }
+            best = first_min_below(&vals, *fx);
         }
         match best {
             Some(b) => {
@@ -497,12 +499,7 @@ where
     }
     let pts: Vec<Vec<f64>> = kids.iter().map(|y| grid.real(y)).collect();
     let vals = ev.eval_batch(&pts).ok()?;
-    let mut k = 0;
-    for (j, &v) in vals.iter().enumerate() {
-        if v < vals[k] {
-            k = j;
-        }
-    }
+    let k = first_min_below(&vals, f64::INFINITY).unwrap_or(0);
     Some((kids.swap_remove(k), vals[k]))
 }
 
@@ -535,12 +532,7 @@ where
         let Ok(vals) = ev.eval_batch(&cand) else {
             break;
         };
-        let mut k = 0;
-        for (j, &v) in vals.iter().enumerate() {
-            if v < vals[k] {
-                k = j;
-            }
-        }
+        let k = first_min_below(&vals, f64::INFINITY).unwrap_or(0);
         x[diff[k]] = b[diff[k]];
         diff.remove(k);
         if best.as_ref().is_none_or(|(_, bf)| vals[k] < *bf) {
@@ -760,13 +752,9 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
         }
         let pts: Vec<Vec<f64>> = cand.iter().map(|(_, y)| grid.real(y)).collect();
         let vals = self.ev.eval_batch(&pts).ok()?;
-        let mut best: Option<usize> = None;
-        for (k, &v) in vals.iter().enumerate() {
-            if v < best.map_or(self.fex, |b| vals[b]) {
-                best = Some(k);
-            }
-        }
-        let Some(b) = best else { return Some(()) };
+        let Some(b) = first_min_below(&vals, self.fex) else {
+            return Some(());
+        };
         let (i, mut y) = cand.swap_remove(b);
         let mut fy = vals[b];
         self.active.iter_mut().for_each(|a| *a = false);

@@ -163,16 +163,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Ok(());
     }
     let lattice = sc.raw.control.lattice_deg;
+    // A case's objective with the lab's state-cell and cost-to-go overrides.
+    let lab_passage = |case| {
+        let mut p = sc.passage(case);
+        if let Some(c) = cells {
+            p.state_cells = c;
+        }
+        if let Some(c) = ctg {
+            p.cost_to_go_s = c;
+        }
+        p
+    };
     if let Some(budget) = dp {
         for name in &cases {
             let case = sc.case(name).ok_or("no such case")?;
-            let mut p = sc.passage(case);
-            if let Some(c) = cells {
-                p.state_cells = c;
-            }
-            if let Some(c) = ctg {
-                p.cost_to_go_s = c;
-            }
+            let p = lab_passage(case);
             let max = case.rudder_max_deg;
             let grid = optim::Grid::new(&Bounds::uniform(p.orders(), -max, max)?, lattice)?;
             let sb = optim::StateBeam {
@@ -202,13 +207,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut sum = std::collections::HashMap::<String, Vec<f64>>::new();
     for name in &cases {
         let case = sc.case(name).ok_or("no such case")?;
-        let mut p = sc.passage(case);
-        if let Some(c) = cells {
-            p.state_cells = c;
-        }
-        if let Some(c) = ctg {
-            p.cost_to_go_s = c;
-        }
+        let p = lab_passage(case);
         let n = p.orders();
         let max = case.rudder_max_deg;
         let b = Bounds::uniform(n, -max, max)?;
