@@ -38,6 +38,16 @@ pub fn f64_array<'py>(
 /// Rejected: complex, string or object dtypes (`TypeError`); more than one dimension, a 0-d
 /// value where an array is required, or a NaN/infinite element (`InputError`, a `ValueError`).
 pub fn f64_vec(obj: &Bound<'_, PyAny>, name: &str, allow_scalar: bool) -> PyResult<Vec<f64>> {
+    let v = f64_vec_any(obj, name, allow_scalar)?;
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        return Err(input_error(format!("{name}[{i}] = {} is not finite", v[i])));
+    }
+    Ok(v)
+}
+
+/// [`f64_vec`] that leaves NaN and infinite elements to the caller's own check (a rudder
+/// schedule's, whose message names the bound as well).
+pub fn f64_vec_any(obj: &Bound<'_, PyAny>, name: &str, allow_scalar: bool) -> PyResult<Vec<f64>> {
     let arr = f64_array(obj, name)?;
     match arr.ndim() {
         1 => {}
@@ -55,11 +65,7 @@ pub fn f64_vec(obj: &Bound<'_, PyAny>, name: &str, allow_scalar: bool) -> PyResu
         }
     }
     // `iter` works on non-contiguous views too (`as_slice` does not).
-    let v: Vec<f64> = arr.as_array().iter().copied().collect();
-    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-        return Err(input_error(format!("{name}[{i}] = {} is not finite", v[i])));
-    }
-    Ok(v)
+    Ok(arr.as_array().iter().copied().collect())
 }
 
 /// Rejects a NaN or infinite scalar with the library's message format.
@@ -272,4 +278,35 @@ fn toml_value_at(
             type_name()
         )));
     }))
+}
+
+/// A count argument (`threads=`, a task index) as given: any Python int, however large. One
+/// beyond `i64` is kept as its text, so that the range check refuses it with its range like
+/// any other value (pyo3's own conversion raised `OverflowError: Python int too large to
+/// convert to C long`); a float or a string stays a `TypeError`.
+pub struct Count(pub Result<i64, String>);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Count {
+    type Error = PyErr;
+
+    fn extract(obj: pyo3::Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        match obj.extract::<i64>() {
+            Ok(n) => Ok(Count(Ok(n))),
+            Err(_) if obj.is_instance_of::<PyInt>() && !obj.is_instance_of::<PyBool>() => {
+                Ok(Count(Err(obj.str()?.to_string())))
+            }
+            Err(e) => Err(e),
+        }
+    }
+}
+
+/// Worker threads of a `threads=` argument: [`front::threads`], the range and message of every
+/// front end (default all cores).
+pub fn threads(arg: Option<Count>) -> PyResult<usize> {
+    match arg {
+        None => front::threads("threads", None),
+        Some(Count(Ok(n))) => front::threads("threads", Some(n)),
+        Some(Count(Err(text))) => front::threads_text("threads", Some(&text)),
+    }
+    .map_err(front_err)
 }

@@ -91,13 +91,13 @@ fn check_output(output: &Option<PathBuf>) -> PyResult<()> {
 fn run_envelope<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,
-    threads: Option<i64>,
+    threads: Option<crate::conv::Count>,
     output: Option<PathBuf>,
     base_dir: Option<PathBuf>,
     quick: bool,
     mcap: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let threads = front::threads("threads", threads).map_err(front_err)?;
+    let threads = crate::conv::threads(threads)?;
     let env = load(py, scenario, base_dir, quick)?;
     check_output(&output)?;
     let res = py
@@ -162,14 +162,23 @@ impl EnvelopeSweep {
 
     /// Runs task k (0 <= k < tasks) on `threads` rayon workers (default 1: the task is the
     /// unit of parallelism) without the GIL; returns {"task", "lines", "points"}.
-    #[pyo3(signature = (k, threads = 1))]
-    fn run_task<'py>(&self, py: Python<'py>, k: i64, threads: i64) -> PyResult<Bound<'py, PyAny>> {
-        let threads = front::threads("threads", Some(threads)).map_err(front_err)?;
-        // A negative index is the same input error as one past the end (it used to be an
-        // OverflowError of the argument conversion).
-        let Ok(k) = usize::try_from(k) else {
+    #[pyo3(signature = (k, threads = None))]
+    fn run_task<'py>(
+        &self,
+        py: Python<'py>,
+        k: crate::conv::Count,
+        threads: Option<crate::conv::Count>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let threads = crate::conv::threads(Some(threads.unwrap_or(crate::conv::Count(Ok(1)))))?;
+        // A negative or huge index is the same input error as one past the end (they used to
+        // be an OverflowError of the argument conversion).
+        let shown = match &k.0 {
+            Ok(k) => k.to_string(),
+            Err(text) => text.clone(),
+        };
+        let Some(k) = k.0.ok().and_then(|k| usize::try_from(k).ok()) else {
             return Err(input_error(format!(
-                "{}: invalid task = {k}: expected 0 <= task < {}",
+                "{}: invalid task = {shown}: expected 0 <= task < {}",
                 self.env.file,
                 self.env.tasks().len()
             )));
@@ -198,8 +207,12 @@ impl EnvelopeSweep {
             let at = format!("outputs[{i}]");
             let value = toml_value(&o, "gather", &at)?
                 .ok_or_else(|| input_error(format!("gather: {at} is None")))?;
-            let t = TaskOutput::deserialize(value)
-                .map_err(|e| input_error(format!("gather: {at}: not a task output: {e}")))?;
+            let t = TaskOutput::deserialize(value).map_err(|e| {
+                input_error(format!(
+                    "gather: {at}: not a task output: {}",
+                    e.to_string().trim_end()
+                ))
+            })?;
             outs.push(t);
         }
         let env = &self.env;

@@ -74,7 +74,10 @@ fn raise(ty: PyResult<Bound<'_, PyType>>, message: String) -> PyErr {
 
 /// An `InputError` with this message.
 pub fn input_error(message: impl Into<String>) -> PyErr {
-    Python::attach(|py| raise(input_error_type(py), message.into()))
+    // One line, as every boundary message (`front::Error`): a library's multi-line text (a
+    // serde error ends with a newline) is folded.
+    let message = front::Error::input(message).message;
+    Python::attach(|py| raise(input_error_type(py), message))
 }
 
 /// Raises a boundary error as its kind says: run failures `SimulationError`, the rest

@@ -35,11 +35,11 @@ use crate::errors::{front_err, simulation_error};
 fn identify_py<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,
-    threads: Option<i64>,
+    threads: Option<crate::conv::Count>,
     output: Option<PathBuf>,
     base_dir: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let threads = front::threads("threads", threads).map_err(front_err)?;
+    let threads = crate::conv::threads(threads)?;
     let arg = scenario_arg(scenario, base_dir, "a scenario")?;
     let (src, base) = py.detach(|| arg.source()).map_err(front_err)?;
     let report = py.detach(|| {

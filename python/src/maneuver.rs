@@ -15,7 +15,7 @@ use front::report::{parse_side, turning, zigzag_test, TurningRequest, ZigzagRequ
 use numpy::IntoPyArray;
 
 use crate::conv::{f64_vec, ship_arg, to_py, trajectory_dict};
-use crate::errors::{front_err, input_error, shipdyn_err};
+use crate::errors::{input_error, shipdyn_err};
 use crate::recording::Record;
 
 /// The conditions of the keyword arguments (ranges of `front::conditions`).
@@ -200,7 +200,7 @@ fn turning_circles<'py>(
     speed_kn: Option<&Bound<'py, PyAny>>,
     scale: Option<&str>,
     dt_s: Option<f64>,
-    threads: Option<i64>,
+    threads: Option<crate::conv::Count>,
     wind_kn: f64,
     wind_from_deg: f64,
     current_kn: f64,
@@ -209,7 +209,7 @@ fn turning_circles<'py>(
     wave_from_deg: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let ship = ship_arg(ship, scale)?;
-    let threads = front::threads("threads", threads).map_err(front_err)?;
+    let threads = crate::conv::threads(threads)?;
     let np = py.import("numpy")?;
     let speed: Bound<'py, PyAny> = match speed_kn {
         Some(s) => s.clone(),

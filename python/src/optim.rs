@@ -52,6 +52,12 @@ fn run(
 ) -> PyResult<(Scenario, Vec<Row>)> {
     let loaded = load(&source)?;
     let sc = loaded.scenario;
+    // The folder is checked (and created) once the scenario is valid and before the run, as
+    // `shiproute optimize --output` and `route(mcap_dir=...)` do: one that cannot be written
+    // is bad input (it used to be a SimulationError after the whole matrix had run).
+    if let Some((d, _)) = &mcap {
+        front::output::prepare_dir("mcap_dir", d).map_err(front_err)?;
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -123,12 +129,12 @@ fn case_dict<'py>(py: Python<'py>, run: CaseRun, geo: Vec<LatLon>) -> PyResult<B
 fn optimize<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,
-    threads: Option<i64>,
+    threads: Option<crate::conv::Count>,
     base_dir: Option<PathBuf>,
     mcap_dir: Option<PathBuf>,
     start_time: Option<&str>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let threads = front::threads("threads", threads).map_err(front_err)?;
+    let threads = crate::conv::threads(threads)?;
     let source = source(scenario, base_dir)?;
     let start_ns = start_time
         .map(|s| crate::recording::start_ns(Some(s)))

@@ -14,7 +14,7 @@ use passage::Scenario;
 use pyo3::prelude::*;
 use rayon::prelude::*;
 
-use crate::conv::{f64_array, f64_vec, to_py, trajectory_dict};
+use crate::conv::{f64_array, f64_vec_any, to_py, trajectory_dict};
 use crate::errors::{input_error, scenario_err, simulation_error};
 
 /// The passage objective of one case of a scenario.
@@ -34,34 +34,15 @@ pub struct Passage {
 }
 
 impl Passage {
+    /// The schedule `x` of this case, as `shiproute evaluate --schedule` checks it
+    /// ([`passage::Scenario::check_schedule`]): one order per hold, each finite and within the
+    /// case's rudder bound, else an `InputError` in the CLI's words, the field named `name`.
+    /// (`cost` used to evaluate orders beyond the bound as given, with only the ship's own
+    /// rudder limit applying, and NaN had a message of its own.)
     fn check(&self, x: &[f64], name: &str) -> PyResult<()> {
-        if x.len() != self.orders {
-            return Err(input_error(format!(
-                "{name}: expected {} rudder orders [deg], got {}",
-                self.orders,
-                x.len()
-            )));
-        }
-        Ok(())
-    }
-
-    /// Orders beyond the case's rudder bound are not a schedule of this case (`simulate` and
-    /// `shiproute evaluate` refuse them too; `cost` used to evaluate them as given, with only
-    /// the ship's own rudder limit applying): an `InputError` naming the index, the value and
-    /// the bound. `at` writes the index of flat position `i`.
-    fn check_bound(&self, x: &[f64], at: impl Fn(usize) -> String) -> PyResult<()> {
-        let case = &self.sc.cases[self.case];
-        let m = case.rudder_max_deg;
-        match x.iter().position(|v| v.abs() > m) {
-            None => Ok(()),
-            Some(i) => Err(input_error(format!(
-                "{} = {}: expected an order within ±{m} deg, the rudder bound of case {} \
-                 (clip a search to it, e.g. scipy's bounds=[(-{m}, {m})] * orders)",
-                at(i),
-                shipdyn::error::short_number(x[i]),
-                case.name
-            ))),
-        }
+        self.sc
+            .check_schedule(&self.sc.cases[self.case], x, name)
+            .map_err(|e| input_error(e.to_string()))
     }
 }
 
@@ -119,9 +100,8 @@ impl Passage {
     /// Cost [m s] of the rudder orders x [deg], each within the case's rudder bound
     /// (`rudder_max_deg`; an order beyond it raises InputError).
     fn cost(&self, py: Python<'_>, x: &Bound<'_, PyAny>) -> PyResult<f64> {
-        let x = f64_vec(x, "x [deg]", false)?;
+        let x = f64_vec_any(x, "x [deg]", false)?;
         self.check(&x, "x")?;
-        self.check_bound(&x, |i| format!("x[{i}]"))?;
         let sc = &self.sc;
         let case = &sc.cases[self.case];
         Ok(py.detach(|| sc.passage(case).cost(&x)))
@@ -136,11 +116,11 @@ impl Passage {
         &self,
         py: Python<'py>,
         x: &Bound<'py, PyAny>,
-        threads: Option<i64>,
+        threads: Option<crate::conv::Count>,
     ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
         // The same range and message as every `threads=` (a negative count used to be an
         // OverflowError of the argument conversion).
-        let threads = front::threads("threads", threads).map_err(crate::errors::front_err)?;
+        let threads = crate::conv::threads(threads)?;
         // Integer, float32 or bool arrays (and lists) are converted, as `simulate` converts
         // them (they used to be pyo3's two-line "type mismatch" TypeError).
         let x = f64_array(x, "X [deg]")?;
@@ -166,12 +146,10 @@ impl Passage {
             let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
             format!("X[{}]", idx.join(", "))
         };
-        if let Some(p) = flat.iter().position(|v| !v.is_finite()) {
-            return Err(input_error(format!("{} is not finite", index(p))));
-        }
-        self.check_bound(&flat, index)?;
         let sc = &self.sc;
         let case = &sc.cases[self.case];
+        front::scenario::rudder_orders(&flat, case.rudder_max_deg, &case.name, index)
+            .map_err(|e| input_error(e.to_string()))?;
         let n = self.orders;
         let out = py.detach(|| {
             let pool = rayon::ThreadPoolBuilder::new()
@@ -196,7 +174,7 @@ impl Passage {
     /// The result row of `shiproute evaluate --json` for x [deg] (orders within the case
     /// bound) plus "trajectory" (time histories as float64 arrays, xte_m).
     fn simulate<'py>(&self, py: Python<'py>, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let x = f64_vec(x, "x [deg]", false)?;
+        let x = f64_vec_any(x, "x [deg]", false)?;
         self.check(&x, "x")?;
         let sc = &self.sc;
         let case = &sc.cases[self.case];

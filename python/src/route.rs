@@ -43,13 +43,13 @@ fn load(scenario: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<rout
 fn route_scenario<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,
-    threads: Option<i64>,
+    threads: Option<crate::conv::Count>,
     mcap_dir: Option<PathBuf>,
     quick: bool,
     base_dir: Option<PathBuf>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let sc = load(scenario, base_dir)?;
-    let threads = front::threads("threads", threads).map_err(front_err)?;
+    let threads = crate::conv::threads(threads)?;
     if let Some(d) = &mcap_dir {
         front::output::prepare_dir("mcap_dir", d).map_err(front_err)?;
     }

@@ -136,3 +136,64 @@ def test_simulate_ranges(kwargs, match):
     # each used to run: a diverged run (1e308 kn, rpm, current), or a trajectory
     with pytest.raises(shiproute.InputError, match=match):
         shiproute.simulate("kvlcc2", 100.0, **kwargs)
+
+
+def test_integers_beyond_64_bits_are_input_errors_naming_the_range():
+    # Every `threads=` and the task index take any Python int: one beyond 64 bits is refused
+    # with the range, as `--threads 1e30` is (pyo3 used to raise OverflowError: "Python int
+    # too large to convert to C long").
+    huge = 10**30
+    # (the 31 digits are written short, as every number of a boundary message)
+    want = r"^invalid threads = -?1e30: expected a whole number, 1 <= threads <= "
+    p = shiproute.Passage(DATA / "bosporus_small.toml", case="N-ideal-20")
+    with pytest.raises(shiproute.InputError, match=want):
+        p.cost_batch(np.zeros((1, p.orders)), threads=huge)
+    with pytest.raises(shiproute.InputError, match=want):
+        shiproute.turning_circles("kvlcc2", [35.0], threads=huge)
+    with pytest.raises(shiproute.InputError, match=want):
+        shiproute.optimize(DATA / "bosporus_small.toml", threads=-huge)
+    sweep = shiproute.EnvelopeSweep(REPO / "tests" / "data" / "envelope_tiny.toml")
+    with pytest.raises(shiproute.InputError, match=want):
+        sweep.run_task(0, threads=huge)
+    with pytest.raises(shiproute.InputError, match=rf"invalid task = 1e30: expected 0 <= task < {sweep.tasks}$"):
+        sweep.run_task(huge)
+    # A float or a string is still a TypeError (Python's convention for a wrong type).
+    with pytest.raises(TypeError):
+        shiproute.turning_circles("kvlcc2", [35.0], threads=1.5)
+
+
+def test_an_mcap_folder_that_cannot_be_written_is_refused_before_the_run(tmp_path):
+    # optimize(mcap_dir=...) checks the folder after loading the scenario and before the run,
+    # an InputError as `shiproute optimize --output` exits 2 (it used to be a SimulationError
+    # once the whole matrix had run).
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    with pytest.raises(shiproute.InputError, match=r"^invalid mcap_dir = .*a_file/x: cannot create the folder"):
+        shiproute.optimize(DATA / "bosporus_small.toml", mcap_dir=blocker / "x")
+    # A bad scenario is named first, and no folder is made for it.
+    with pytest.raises(shiproute.InputError, match="missing field"):
+        shiproute.optimize({"name": "x"}, mcap_dir=tmp_path / "made")
+    assert not (tmp_path / "made").exists()
+
+
+def test_input_errors_are_one_line():
+    # A library's multi-line message (serde's ends with a newline) is folded to one line.
+    sweep = shiproute.EnvelopeSweep(REPO / "tests" / "data" / "envelope_tiny.toml")
+    with pytest.raises(shiproute.InputError) as e:
+        sweep.gather([1])
+    assert str(e.value) == "gather: outputs[0]: not a task output: invalid type: integer `1`, expected struct TaskOutput"
+
+
+def test_a_route_ship_without_an_engine_is_located():
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+
+    d = tomllib.loads((REPO / "tests" / "data" / "route_small.toml").read_text())
+    d["ship"] = "kvlcc2"
+    with pytest.raises(
+        shiproute.InputError,
+        match=r'^<dict>: invalid ship = "kvlcc2": needs an \[engine\] and a propeller with K_Q for fuel; this ship at scale full has neither$',
+    ):
+        shiproute.route(d, base_dir=REPO / "tests" / "data", quick=True)

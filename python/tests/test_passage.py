@@ -81,9 +81,11 @@ def test_bad_input_raises_input_error():
     with pytest.raises(shiproute.InputError, match="N-ideal-20"):
         shiproute.Passage(SMALL, "N-ideal-3")
     p = shiproute.Passage(SMALL, "N-ideal-20")
-    with pytest.raises(shiproute.InputError, match="18 rudder orders"):
+    with pytest.raises(shiproute.InputError, match=r"^invalid x = 2 orders: case N-ideal-20 needs 18 orders "):
         p.cost([0.0, 5.0])
-    with pytest.raises(shiproute.InputError, match="not finite"):
+    with pytest.raises(shiproute.InputError, match=r"^invalid x = 2 orders: case N-ideal-20 needs 18 orders "):
+        p.simulate([0.0, 5.0])
+    with pytest.raises(shiproute.InputError, match=r"^invalid x\[0\] = NaN: expected a finite order"):
         p.cost([float("nan")] * 18)
     with pytest.raises(shiproute.InputError, match=r"shape \(\.\.\., 18\)"):
         p.cost_batch(np.zeros((2, 3)))
@@ -91,34 +93,37 @@ def test_bad_input_raises_input_error():
         p.cost_batch(np.zeros(()))
     bad = np.zeros((2, 3, 18))
     bad[1, 2, 5] = np.inf
-    with pytest.raises(shiproute.InputError, match=r"X\[1, 2, 5\] is not finite"):
+    with pytest.raises(shiproute.InputError, match=r"^invalid X\[1, 2, 5\] = inf: expected a finite order"):
         p.cost_batch(bad)
-    with pytest.raises(shiproute.InputError, match="schedule\\[0\\]"):
+    with pytest.raises(shiproute.InputError, match=r"^invalid x\[0\] = 90: expected a finite order"):
         p.simulate([90.0] + [0.0] * 17)
 
 
 def test_orders_beyond_the_case_bound_are_input_errors():
-    # An order beyond rudder_max_deg is not a schedule of the case: cost and cost_batch refuse
-    # it as simulate and `shiproute evaluate` do (cost used to evaluate it as given). The bound
-    # itself is a valid order.
+    # An order beyond rudder_max_deg is not a schedule of the case: cost, cost_batch and
+    # simulate refuse it as `shiproute evaluate --schedule` does, in the same words, and a NaN
+    # or infinite order gets the same message (cost used to evaluate an order beyond the bound
+    # as given, and the doors had two wordings). The bound itself is a valid order.
     p = shiproute.Passage(SMALL, "N-ideal-20")
     m = p.rudder_max_deg
     assert m == 20.0
     x = np.zeros(18)
     x[4], x[5] = m, -m
     assert np.isfinite(p.cost(x))
-    x[4] = m + 0.5
-    with pytest.raises(
-        shiproute.InputError,
-        match=r"^x\[4\] = 20\.5: expected an order within ±20 deg, the rudder bound of case N-ideal-20 ",
-    ):
-        p.cost(x)
-    X = np.zeros((2, 3, 18))
-    X[1, 2, 7] = -21.0
-    with pytest.raises(shiproute.InputError, match=r"^X\[1, 2, 7\] = -21: expected an order within ±20 deg"):
-        p.cost_batch(X)
-    with pytest.raises(shiproute.InputError, match=r"schedule\[4\] = 20\.5"):
-        p.simulate(x)
+    assert p.simulate(x)["cost"] == p.cost(x)
+    tail = "expected a finite order within ±20 deg, the rudder bound of case N-ideal-20"
+    for v, shown in [(m + 0.5, "20.5"), (-21.0, "-21"), (np.nan, "NaN"), (np.inf, "inf"), (-np.inf, "-inf"), (1e300, "1e300")]:
+        x[4] = v
+        want = f"invalid x[4] = {shown}: {tail}"
+        for door in (p.cost, p.simulate):
+            with pytest.raises(shiproute.InputError) as e:
+                door(x)
+            assert str(e.value) == want, door
+        X = np.zeros((2, 3, 18))
+        X[1, 2, 7] = v
+        with pytest.raises(shiproute.InputError) as e:
+            p.cost_batch(X)
+        assert str(e.value) == f"invalid X[1, 2, 7] = {shown}: {tail}"
 
 
 def test_cost_batch_converts_integer_and_float32_arrays():

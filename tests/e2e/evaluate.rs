@@ -35,7 +35,11 @@ fn bad_case_or_schedule_exits_2_naming_it() {
     for (case, schedule, names) in [
         ("N-idea", "0", &["--case", "N-ideal"][..]),
         ("N-ideal", "0,5,x", &["--schedule[2]"]),
-        ("N-ideal", "0,5", &["needs 18 orders"]),
+        (
+            "N-ideal",
+            "0,5",
+            &["invalid --schedule = 2 orders: case N-ideal needs 18 orders"],
+        ),
         // An empty item is an error at its position, not skipped (it used to be dropped,
         // shifting every later order by one hold).
         (
@@ -67,10 +71,24 @@ fn bad_case_or_schedule_exits_2_naming_it() {
         (
             "N-ideal",
             "0,0,0,0,0,0,0,0,0,0,0,35.5,0,0,0,0,0,0",
-            &[
-                "schedule[11] = 35.5",
-                "expected a finite order within ±35 deg",
-            ],
+            &["error: invalid --schedule[11] = 35.5: expected a finite order within ±35 deg, the rudder bound of case N-ideal\n"],
+        ),
+        // NaN and infinite orders get the same message as one beyond the bound (the words of
+        // Python's Passage.cost, cost_batch and simulate).
+        (
+            "N-ideal",
+            "0,0,0,NaN,0,0,0,0,0,0,0,0,0,0,0,0,0,0",
+            &["error: invalid --schedule[3] = NaN: expected a finite order within ±35 deg, the rudder bound of case N-ideal\n"],
+        ),
+        (
+            "N-ideal",
+            "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,-inf",
+            &["error: invalid --schedule[17] = -inf: expected a finite order within ±35 deg, the rudder bound of case N-ideal\n"],
+        ),
+        (
+            "N-ideal",
+            "1e999,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0",
+            &["error: invalid --schedule[0] = inf: expected a finite order within ±35 deg, the rudder bound of case N-ideal\n"],
         ),
     ] {
         let o = shiproute(&[

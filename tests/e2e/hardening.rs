@@ -320,7 +320,16 @@ fn parser_errors_are_one_line() {
         "error: unexpected argument '--no-such-flag' found",
     );
     one_line_exit_2(&["optimize"], "<SCENARIO>");
-    one_line_exit_2(&["trials", "--seed", "-1", "--output", "x"], "'-1'");
+    // `--seed -1` is the flag's value (it used to be taken for an unknown flag, "unexpected
+    // argument '-1' found", naming neither the flag nor the range).
+    for bad in ["-1", "1.5", "abc", "18446744073709551616"] {
+        one_line_exit_2(
+            &["trials", "--seed", bad, "--output", "x"],
+            &format!(
+                "error: invalid value '{bad}' for '--seed <SEED>': expected a whole number, 0 <= seed <= 18446744073709551615"
+            ),
+        );
+    }
     // Help still prints in full, on stdout, exit 0.
     let h = shiproute(&["optimize", "--help"]);
     assert_eq!(h.status.code(), Some(0));

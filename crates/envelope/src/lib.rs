@@ -546,14 +546,17 @@ impl Envelope {
             .map_err(EnvelopeError::Located)?
             .scenario;
         // The sweep's points search with the portfolio's own beam shares, not the base's
-        // (scenarios/bosporus.toml sets `beam_fraction`, `state_beam_fraction` and
-        // `state_beam_cell_scale` for its 40 000-evaluation matrix): the envelope's
+        // (scenarios/bosporus.toml sets `beam_fraction`, `state_beam_fraction`, the state
+        // beams' cell scales and basin switching for its 40 000-evaluation matrix): the envelope's
         // 3 000-evaluation points, figures and verdicts were measured with the defaults.
         let shares = passage::file::OptimizerSection::default();
         let opt = &mut base_sc.raw.optimizer;
         opt.beam_fraction = shares.beam_fraction;
         opt.state_beam_fraction = shares.state_beam_fraction;
         opt.state_beam_cell_scale = shares.state_beam_cell_scale;
+        opt.state_beam_cell_scales = shares.state_beam_cell_scales;
+        opt.basin_stall_fraction = shares.basin_stall_fraction;
+        opt.state_beam_turn_s = shares.state_beam_turn_s;
         if let Some(m) = raw.max_evals {
             if m == 0 {
                 return Err(bad("max_evals", &0, "expected at least 1 evaluation"));

@@ -81,6 +81,9 @@ fn bundled_envelope_loads() {
         assert_eq!(o.beam_fraction, defaults.beam_fraction, "{}", ship.name);
         assert_eq!(o.state_beam_fraction, 0.0, "{}", ship.name);
         assert_eq!(o.state_beam_cell_scale, defaults.state_beam_cell_scale);
+        assert!(o.state_beam_cell_scales.is_empty(), "{}", ship.name);
+        assert_eq!(o.basin_stall_fraction, 0.0, "{}", ship.name);
+        assert_eq!(o.state_beam_turn_s, 0.0, "{}", ship.name);
     }
 }
 

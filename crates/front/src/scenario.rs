@@ -112,6 +112,36 @@ pub fn speed_kn(field: &str, kn: f64) -> Result<f64, FieldError> {
     Ok(kn)
 }
 
+/// The rudder orders \[deg\] of a schedule for a case whose rudder bound is `max_deg`: each
+/// finite and within ±`max_deg` (the bound itself is a valid order), else a [`FieldError`]
+/// for the first one that is not, its field written by `field(index)`.
+///
+/// This is the one check and the one wording of the bound at every door that takes a
+/// schedule: `shiproute evaluate --schedule`, a scenario's `{ schedule = [...] }` start,
+/// Python's `Passage.cost`, `cost_batch` and `simulate`. A NaN or infinite order gets the same
+/// message as one beyond the bound (`invalid x[4] = NaN: expected a finite order within ±20
+/// deg, the rudder bound of case N-ideal-20`).
+pub fn rudder_orders(
+    orders: &[f64],
+    max_deg: f64,
+    case: &str,
+    field: impl Fn(usize) -> String,
+) -> Result<(), FieldError> {
+    match orders
+        .iter()
+        .position(|v| !(v.is_finite() && v.abs() <= max_deg))
+    {
+        None => Ok(()),
+        Some(i) => Err(FieldError::new(
+            field(i),
+            crate::source::short_number(orders[i]),
+            format!(
+                "expected a finite order within ±{max_deg} deg, the rudder bound of case {case}"
+            ),
+        )),
+    }
+}
+
 /// The ship of a ship section `table` (`ship`, `ship[1]`): `name` a built-in ship or a ship
 /// TOML relative to `base`, at the particular set `scale`. Problems with the name or scale are
 /// fields of the table; those inside the ship file stay located in that file.
@@ -461,6 +491,37 @@ mod tests {
         );
         assert_eq!(start_time("t", None).unwrap(), None);
         assert!(start_time("t", Some("2026-06-31T00:00:00Z")).is_err());
+    }
+
+    #[test]
+    fn rudder_orders_one_message_for_beyond_the_bound_and_not_finite() {
+        let at = |i: usize| format!("x[{i}]");
+        // The bound itself is a valid order, on either side.
+        assert!(rudder_orders(&[20.0, -20.0, 0.0], 20.0, "N-ideal-20", at).is_ok());
+        assert!(rudder_orders(&[], 20.0, "N-ideal-20", at).is_ok());
+        let msg = |x: &[f64]| {
+            rudder_orders(x, 20.0, "N-ideal-20", at)
+                .unwrap_err()
+                .to_string()
+        };
+        let tail = "expected a finite order within ±20 deg, the rudder bound of case N-ideal-20";
+        assert_eq!(msg(&[0.0, 20.5]), format!("invalid x[1] = 20.5: {tail}"));
+        assert_eq!(msg(&[-21.0]), format!("invalid x[0] = -21: {tail}"));
+        assert_eq!(
+            msg(&[0.0, 0.0, f64::NAN]),
+            format!("invalid x[2] = NaN: {tail}")
+        );
+        assert_eq!(msg(&[f64::INFINITY]), format!("invalid x[0] = inf: {tail}"));
+        assert_eq!(
+            msg(&[f64::NEG_INFINITY]),
+            format!("invalid x[0] = -inf: {tail}")
+        );
+        assert_eq!(msg(&[1e300]), format!("invalid x[0] = 1e300: {tail}"));
+        // The first bad order is named, whatever comes after it.
+        assert_eq!(
+            msg(&[0.0, 25.0, f64::NAN]),
+            format!("invalid x[1] = 25: {tail}")
+        );
     }
 
     #[test]

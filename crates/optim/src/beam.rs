@@ -71,6 +71,14 @@ pub trait Sequential: Staged {
         let _ = cp;
         0.0
     }
+
+    /// [`cost_to_go`](Self::cost_to_go) over a horizon of `stages` stages (a positive real;
+    /// [`StateBeam::horizon`](crate::StateBeam::horizon)), for problems whose estimate looks a
+    /// given time ahead. Default: [`cost_to_go`](Self::cost_to_go), whatever the horizon.
+    fn cost_to_go_over(&self, cp: &Self::Checkpoint, stages: f64) -> f64 {
+        let _ = stages;
+        self.cost_to_go(cp)
+    }
 }
 
 /// How the beam's extensions are completed for scoring.
@@ -461,6 +469,12 @@ pub(crate) mod tests {
         fn state_features(&self, cp: &(f64, f64, f64), out: &mut [f64]) {
             out[0] = cp.0;
             out[1] = cp.1;
+        }
+
+        /// A horizon-scaled speed penalty (`stages` × velocity²), to exercise
+        /// [`StateBeam::horizon`](crate::StateBeam::horizon).
+        fn cost_to_go_over(&self, cp: &(f64, f64, f64), stages: f64) -> f64 {
+            stages * cp.1 * cp.1
         }
     }
 

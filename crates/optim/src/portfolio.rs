@@ -419,6 +419,12 @@ struct Chain<'a, F> {
     active: Vec<bool>,
     /// The distinct local optima this chain reached (see [`Elite`]); capacity 0: none kept.
     elite: Elite,
+    /// Evaluation count when the best point last improved.
+    best_at: usize,
+    /// Give the basin up (stop advancing) after this many evaluations without a new best
+    /// point (0: never); `gave_up` says it did.
+    give_up: usize,
+    gave_up: bool,
 }
 
 /// An elite pool: at most `cap` points, the best ones found, pairwise at least `dmin`
@@ -561,6 +567,9 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             descended: false,
             active: vec![true; n],
             elite: Elite::default(),
+            best_at: 0,
+            give_up: 0,
+            gave_up: false,
         }
     }
 
@@ -619,6 +628,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
         if fx < self.fb {
             self.xb = x.to_vec();
             self.fb = fx;
+            self.best_at = self.ev.evals;
             self.x = x.to_vec();
             self.fx = fx;
             self.ex = x.to_vec();
@@ -634,6 +644,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
         if fy < self.fb {
             self.xb = y.to_vec();
             self.fb = fy;
+            self.best_at = self.ev.evals;
         }
         if fy < self.fex {
             self.ex = y.to_vec();
@@ -676,6 +687,12 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             }
         }
         while self.ev.remaining() > 0 {
+            if self.give_up > 0 && self.ev.evals - self.best_at >= self.give_up {
+                // What is left goes back to the portfolio, not to a later advance.
+                self.gave_up = true;
+                self.ev.max_evals = self.ev.evals;
+                break;
+            }
             let mut y = self.x.clone();
             let active = &mut self.active;
             active.iter_mut().for_each(|a| *a = false);
@@ -823,6 +840,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
         if bf < self.fb {
             self.xb = grid.nearest(bx);
             self.fb = bf;
+            self.best_at = self.ev.evals;
         }
         if self.fb < self.fex {
             self.ex = self.xb.clone();
@@ -1003,6 +1021,16 @@ pub struct Portfolio {
     /// Bosporus passages one long chain beat four halved ones and two or four independent
     /// shorter ones from the same points (README, "How sure we are").
     pub ils_chains: usize,
+    /// A **race** instead of successive halving (0: off): with several chains, each first
+    /// advances by this fraction of the phase-2 budget, then the best of them (ties by chain
+    /// order) goes on alone with the rest. In `[0, 1/ils_chains]`. Default `0`.
+    pub race_fraction: f64,
+    /// **Basin switching** (0: off), as a fraction of the phase-2 budget in `[0, 1]`: a chain
+    /// that finds no better point for that many evaluations gives its basin up, and a new
+    /// chain starts from the next best distinct phase-0/1 point (a beam's, another state
+    /// beam's, a Hooke–Jeeves run's) with what is left of the phase-2 budget, as long as that
+    /// is at least as many evaluations (otherwise the last chain goes on). Default `0`.
+    pub basin_stall: f64,
     /// Fraction of the budget (less the polish reserve) given to phase 1, in `[0, 1]`.
     /// Default `0.1`.
     pub phase1_fraction: f64,
@@ -1021,6 +1049,12 @@ pub struct Portfolio {
     pub state_beam_fraction: f64,
     /// The state beam of phase 0 (its `max_evals` is replaced by its share).
     pub state_beam: StateBeam,
+    /// A **DP ensemble**: the cell scales of several state beams (settings `state_beam`
+    /// otherwise) that split the state-beam share evenly, run one after the other; every
+    /// answer is a candidate of the chains (start `state-beam:K`). Which basin one state beam
+    /// ends in depends on its cell grid, so several grids are several draws. Empty (default):
+    /// one state beam at `state_beam.cell_scale`.
+    pub state_beam_scales: Vec<f64>,
     /// Evaluations held back for the final polish, in polish neighbourhoods (at most a third
     /// of the budget). Default `1.1`.
     pub polish_reserve: f64,
@@ -1051,11 +1085,14 @@ impl Default for Portfolio {
             random_starts: 2,
             cma_runs: 1,
             ils_chains: 1,
+            race_fraction: 0.0,
+            basin_stall: 0.0,
             phase1_fraction: 0.1,
             beam_fraction: 0.25,
             beam_max_width: 64,
             state_beam_fraction: 0.0,
             state_beam: StateBeam::default(),
+            state_beam_scales: Vec::new(),
             polish_reserve: 1.1,
             ils: IlsSettings::default(),
             elite_size: 0,
@@ -1133,6 +1170,17 @@ impl Portfolio {
                 "must lie in [0, 1]",
             ));
         }
+        if let Some(s) = self
+            .state_beam_scales
+            .iter()
+            .find(|s| !(s.is_finite() && **s > 0.0))
+        {
+            return Err(Error::invalid(
+                "state_beam_scales",
+                s,
+                "every cell scale must be finite and > 0",
+            ));
+        }
         let beams = |grid: &Grid, budget: usize, xs: &[Vec<f64>]| -> Vec<RunOut> {
             let np = problem.policies();
             let share = budget / np.max(1);
@@ -1178,24 +1226,38 @@ impl Portfolio {
             }
             let mut from = xs.to_vec();
             from.extend(out.iter().map(|r| r.run.x.clone()));
-            let run = StateBeam {
-                max_evals: sb,
-                parallel: self.parallel,
-                ..self.state_beam.clone()
+            let one = [self.state_beam.cell_scale];
+            let scales: &[f64] = if self.state_beam_scales.is_empty() {
+                &one
+            } else {
+                &self.state_beam_scales
             };
-            if let Ok(r) = run.minimize(problem, grid, &from) {
-                let idx = grid.nearest(&r.x);
-                out.push(RunOut {
-                    run: PortfolioRun {
-                        method: "state-beam",
-                        start: "state-beam".into(),
-                        x: grid.real(&idx),
-                        f: r.f,
-                        evaluations: r.evaluations,
-                    },
-                    idx,
-                    trace: r.trace,
-                });
+            let per = sb / scales.len();
+            for (k, &scale) in scales.iter().enumerate() {
+                let run = StateBeam {
+                    max_evals: per.max(1),
+                    cell_scale: scale,
+                    parallel: self.parallel,
+                    ..self.state_beam.clone()
+                };
+                if let Ok(r) = run.minimize(problem, grid, &from) {
+                    let idx = grid.nearest(&r.x);
+                    out.push(RunOut {
+                        run: PortfolioRun {
+                            method: "state-beam",
+                            start: if scales.len() == 1 {
+                                "state-beam".into()
+                            } else {
+                                format!("state-beam:{k}")
+                            },
+                            x: grid.real(&idx),
+                            f: r.f,
+                            evaluations: r.evaluations,
+                        },
+                        idx,
+                        trace: r.trace,
+                    });
+                }
             }
             out
         };
@@ -1220,6 +1282,24 @@ impl Portfolio {
             return Err(Error::invalid(
                 "phase1_fraction",
                 self.phase1_fraction,
+                "must lie in [0, 1]",
+            ));
+        }
+        if !(self.race_fraction >= 0.0 && self.race_fraction * self.ils_chains.max(1) as f64 <= 1.0)
+        {
+            return Err(Error::invalid(
+                "race_fraction",
+                self.race_fraction,
+                format!(
+                    "must lie in [0, 1/ils_chains] = [0, {}]",
+                    1.0 / self.ils_chains.max(1) as f64
+                ),
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.basin_stall) {
+            return Err(Error::invalid(
+                "basin_stall",
+                self.basin_stall,
                 "must lie in [0, 1]",
             ));
         }
@@ -1360,12 +1440,31 @@ impl Portfolio {
             })
             .collect();
         let left2 = self.max_evals.saturating_sub(used1 + reserve);
+        // Basin switching: evaluations without a new best point after which a chain gives up.
+        let stall = (left2 as f64 * self.basin_stall) as usize;
+        for ch in &mut chains {
+            ch.give_up = stall;
+        }
         let mut alive: Vec<usize> = (0..chains.len()).collect();
         let mut rounds = 1;
         while (1usize << (rounds - 1)) < chains.len() {
             rounds += 1;
         }
         let mut spent2 = 0usize;
+        if self.race_fraction > 0.0 && chains.len() > 1 {
+            // The race: every chain one short leg, then the leader alone.
+            let leg = (left2 as f64 * self.race_fraction) as usize;
+            chains
+                .par_iter_mut()
+                .for_each(|ch| self.advance_chain(ch, grid, leg));
+            spent2 = chains.iter().map(|c| c.ev.evals).sum();
+            alive.sort_by(|&a, &b| chains[a].fb.total_cmp(&chains[b].fb).then(a.cmp(&b)));
+            alive.truncate(1);
+            let w = alive[0];
+            let rest = left2.saturating_sub(spent2);
+            self.advance_chain(&mut chains[w], grid, rest);
+            rounds = 0;
+        }
         for r in 0..rounds {
             if alive.is_empty() {
                 break;
@@ -1385,6 +1484,49 @@ impl Portfolio {
             alive.truncate(alive.len().div_ceil(2));
             alive.sort_unstable();
         }
+        // Basin switching: while the last chain gave its basin up and enough budget is left,
+        // a new chain from the next best distinct point not yet chained.
+        let mut winner = alive.first().copied();
+        if stall > 0 {
+            let mut last = winner;
+            while let Some(c) = last {
+                let left = left2.saturating_sub(spent2);
+                if !chains[c].gave_up {
+                    break;
+                }
+                let next = order.iter().copied().find(|&i| {
+                    out1[i].run.f.is_finite()
+                        && !seeds.contains(&i)
+                        && chains.iter().all(|ch| ch.xb != out1[i].idx)
+                        && seeds.iter().all(|&j| out1[j].idx != out1[i].idx)
+                });
+                let (Some(i), true) = (next, left >= stall) else {
+                    // No basin left to try, or too little budget for one: the last chain
+                    // goes on with the rest.
+                    let ch = &mut chains[c];
+                    ch.give_up = 0;
+                    ch.gave_up = false;
+                    self.advance_chain(ch, grid, left);
+                    break;
+                };
+                seeds.push(i);
+                let mut ch = Chain::new(
+                    f,
+                    self.parallel,
+                    Rng::for_task(self.seed, (tasks1 + chains.len()) as u64),
+                    out1[i].idx.clone(),
+                    Some(out1[i].run.f),
+                );
+                ch.give_up = stall;
+                self.advance_chain(&mut ch, grid, left);
+                chains.push(ch);
+                spent2 = chains.iter().map(|c| c.ev.evals).sum();
+                last = Some(chains.len() - 1);
+            }
+            // The best chain goes on after the polish.
+            winner = (0..chains.len())
+                .min_by(|&a, &b| chains[a].fb.total_cmp(&chains[b].fb).then(a.cmp(&b)));
+        }
         // Phase 3: polish the best point; while the budget allows another polish after it,
         // the best chain goes on from the polished point, and a better point is polished again.
         let best_of = |chains: &[Chain<'_, F>]| -> (usize, Vec<i64>, f64) {
@@ -1402,7 +1544,6 @@ impl Portfolio {
             b
         };
         let (mut best_run, mut px, mut pf) = best_of(&chains);
-        let winner = alive.first().copied();
         let mut certified = false;
         let mut ppts: Vec<(usize, f64)> = Vec::new();
         let mut pevals = 0usize;
@@ -1432,6 +1573,9 @@ impl Portfolio {
                 break;
             }
             chains[w].adopt(&px, pf);
+            // A chain that gave its basin up gets a fresh allowance from the polished point.
+            chains[w].best_at = chains[w].ev.evals;
+            chains[w].gave_up = false;
             chains[w].advance(grid, &self.ils, left - reserve);
             if chains[w].fb < pf {
                 px = chains[w].xb.clone();
@@ -1572,5 +1716,147 @@ where
         },
         idx,
         trace: ev.trace.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::beam::tests::{dp_optimum, Track, TARGET};
+    use crate::Staged;
+
+    fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(f)
+    }
+
+    #[test]
+    fn a_dp_ensemble_and_a_race_keep_the_budget_and_the_thread_count_changes_nothing() {
+        let b = Bounds::uniform(TARGET.len(), -3.0, 3.0).unwrap();
+        let x0 = vec![1.0, 1.0, 0.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 2.0];
+        let f0 = Track.cost_plain(&x0);
+        let starts = [Start {
+            label: "x0".into(),
+            x: x0.clone(),
+        }];
+        let base = Portfolio {
+            max_evals: 3_000,
+            seed: 5,
+            beam_fraction: 0.0,
+            state_beam_fraction: 0.3,
+            state_beam: StateBeam {
+                cell_scale: 2.0,
+                ..StateBeam::default()
+            },
+            ..Portfolio::default()
+        };
+        let f = |x: &[f64]| Track.cost_plain(x);
+        let run = |pf: &Portfolio, threads| {
+            in_pool(threads, || {
+                pf.minimize_sequential(f, &Track, &starts, &b).unwrap()
+            })
+        };
+        // A one-scale list is the single state beam at that scale, bit for bit.
+        let one = run(&base, 1);
+        let listed = Portfolio {
+            state_beam_scales: vec![2.0],
+            ..base.clone()
+        };
+        assert_eq!(run(&listed, 1), one);
+        let reserve = ((base.polish_reserve * polish_neighbourhood(TARGET.len()) as f64) as usize)
+            .min(base.max_evals / 3);
+        let share = ((base.max_evals - reserve) as f64 * 0.3) as usize;
+        for (scales, chains, race, stall) in [
+            (vec![1.0, 2.0, 3.0], 1, 0.0, 0.0),
+            (vec![1.5, 3.0], 3, 0.0, 0.0),
+            (vec![1.0, 2.0, 3.0], 3, 0.1, 0.0),
+            (vec![], 2, 0.2, 0.0),
+            (vec![1.0, 2.0, 3.0], 1, 0.0, 0.05),
+            (vec![1.0, 2.0, 3.0], 2, 0.0, 0.05),
+        ] {
+            let pf = Portfolio {
+                state_beam_scales: scales.clone(),
+                ils_chains: chains,
+                race_fraction: race,
+                basin_stall: stall,
+                ..base.clone()
+            };
+            let r1 = run(&pf, 1);
+            assert_eq!(run(&pf, 2), r1, "{scales:?} {chains} {race} {stall}");
+            assert!(r1.evaluations <= pf.max_evals, "{}", r1.evaluations);
+            assert!(r1.f <= f0 && r1.f >= dp_optimum() - 1e-9);
+            assert_eq!(r1.f, Track.cost_plain(&r1.x));
+            let dps: Vec<&PortfolioRun> = r1
+                .runs
+                .iter()
+                .filter(|r| r.method == "state-beam")
+                .collect();
+            assert_eq!(dps.len(), scales.len().max(1), "{:?}", r1.runs);
+            let used: usize = dps.iter().map(|r| r.evaluations).sum();
+            assert!(used <= share, "{used} > {share}");
+            for (k, d) in dps.iter().enumerate() {
+                assert!(d.f <= f0);
+                assert_eq!(d.f, Track.cost_plain(&d.x));
+                if scales.len() > 1 {
+                    assert_eq!(d.start, format!("state-beam:{k}"));
+                }
+            }
+            let chains_run = r1.runs.iter().filter(|r| r.method == "ils").count();
+            if stall == 0.0 {
+                assert_eq!(chains_run, chains);
+            } else {
+                // A chain that stalls gives its basin up to a chain from the next point.
+                assert!(chains_run > chains, "{:?}", r1.runs);
+            }
+        }
+        // The race: the leader goes on alone, so the other chains stop after one leg.
+        let race = Portfolio {
+            ils_chains: 3,
+            race_fraction: 0.1,
+            ..base.clone()
+        };
+        let r = run(&race, 1);
+        let legs: Vec<usize> = r
+            .runs
+            .iter()
+            .filter(|r| r.method == "ils")
+            .map(|r| r.evaluations)
+            .collect();
+        assert_eq!(
+            legs.iter()
+                .filter(|&&e| e > legs.iter().min().copied().unwrap_or(0))
+                .count(),
+            1,
+            "{legs:?}"
+        );
+        // Bad settings are refused.
+        for bad in [
+            Portfolio {
+                state_beam_scales: vec![2.0, 0.0],
+                ..base.clone()
+            },
+            Portfolio {
+                state_beam_scales: vec![f64::NAN],
+                ..base.clone()
+            },
+            Portfolio {
+                ils_chains: 4,
+                race_fraction: 0.3,
+                ..base.clone()
+            },
+            Portfolio {
+                race_fraction: -0.1,
+                ..base.clone()
+            },
+            Portfolio {
+                basin_stall: 1.5,
+                ..base.clone()
+            },
+        ] {
+            assert!(bad.minimize_sequential(f, &Track, &starts, &b).is_err());
+        }
     }
 }

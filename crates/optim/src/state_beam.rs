@@ -37,6 +37,7 @@ use rayon::prelude::*;
 use crate::beam::{check_stages, Sequential};
 use crate::eval::sanitize;
 use crate::grid::Grid;
+use crate::rng::Rng;
 use crate::Error;
 
 /// How the state beam ranks the cells of a stage when more than the cap are reached.
@@ -65,11 +66,28 @@ pub struct StateBeam {
     /// Multiplies every cell of the problem (> 0; larger: coarser cells, more merging).
     /// Default `1.0`.
     pub cell_scale: f64,
+    /// Shift of the cell grid, in cells (finite): a feature `v` (in the problem's cell units)
+    /// lies in cell `floor(v / cell_scale + cell_offset + jitter_j)`. Default `0.0`. Runs with
+    /// different offsets merge different prefixes, so they form an ensemble of DPs.
+    pub cell_offset: f64,
+    /// Seed of a per-feature shift of the cell grid: `0` (default) none; otherwise feature `j`
+    /// is also shifted by a uniform number in `[0, 1)` drawn from this seed and `j` alone.
+    pub cell_jitter: u64,
     /// Prefixes kept per cell (>= 1; the cheapest by partial cost). `1` (default) is the
     /// dominance rule; more keep some of the spread of states inside a coarse cell.
     pub per_cell: usize,
     /// Ranking of the cells under the cap. Default [`Ranking::Partial`].
     pub ranking: Ranking,
+    /// With [`Ranking::Partial`], the share of the cap (in `[0, 1]`) filled by the
+    /// **estimate** (partial cost plus [`Sequential::cost_to_go`], or
+    /// [`Sequential::cost_to_go_over`] with a [`horizon`](Self::horizon)) after the cheapest
+    /// `1 − share` by partial cost: a hedge between the truncated DP and the look-ahead, which
+    /// keeps the prefixes that are cheap so far and those that promise a cheap future. Cells
+    /// still keep their cheapest prefix by partial cost. Default `0.0` (off).
+    pub estimate_share: f64,
+    /// Horizon of [`Ranking::Estimate`]'s cost-to-go in stages (> 0, finite):
+    /// [`Sequential::cost_to_go_over`] with it; `None` (default): [`Sequential::cost_to_go`].
+    pub horizon: Option<f64>,
     /// With a completing ranking, the cells (cheapest by partial cost) completed per stage, as
     /// a multiple of the cap (>= 1). Default `2.0`.
     pub screen: f64,
@@ -89,8 +107,12 @@ impl Default for StateBeam {
             cells: 0,
             max_cells: 4096,
             cell_scale: 1.0,
+            cell_offset: 0.0,
+            cell_jitter: 0,
             per_cell: 1,
             ranking: Ranking::Partial,
+            estimate_share: 0.0,
+            horizon: None,
             screen: 2.0,
             radius: None,
             max_evals: 10_000,
@@ -143,6 +165,21 @@ struct Cand<C> {
 impl StateBeam {
     fn completes(&self) -> bool {
         matches!(self.ranking, Ranking::Incumbent | Ranking::Policy(_))
+    }
+
+    /// The shift of each of `nf` features' cell grid ([`cell_offset`](Self::cell_offset) plus
+    /// the seeded jitter), in cells.
+    pub fn offsets(&self, nf: usize) -> Vec<f64> {
+        (0..nf)
+            .map(|j| {
+                if self.cell_jitter == 0 {
+                    self.cell_offset
+                } else {
+                    let mut r = Rng::for_task(self.cell_jitter, j as u64);
+                    self.cell_offset + r.uniform()
+                }
+            })
+            .collect()
     }
 
     fn screen_count(&self, cells: usize) -> usize {
@@ -218,6 +255,32 @@ impl StateBeam {
                 self.cell_scale,
                 "must be finite and > 0",
             ));
+        }
+        if !self.cell_offset.is_finite() {
+            return Err(Error::invalid(
+                "cell_offset",
+                self.cell_offset,
+                "must be finite",
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.estimate_share) {
+            return Err(Error::invalid(
+                "estimate_share",
+                self.estimate_share,
+                "must be in [0, 1]",
+            ));
+        }
+        if self.estimate_share > 0.0 && self.ranking != Ranking::Partial {
+            return Err(Error::invalid(
+                "estimate_share",
+                self.estimate_share,
+                "mixes the partial-cost ranking with the estimate: needs Ranking::Partial",
+            ));
+        }
+        if let Some(h) = self.horizon {
+            if !(h.is_finite() && h > 0.0) {
+                return Err(Error::invalid("horizon", h, "must be finite and > 0"));
+            }
         }
         if self.per_cell == 0 {
             return Err(Error::invalid("per_cell", 0, "must be >= 1"));
@@ -308,7 +371,9 @@ impl StateBeam {
             let mut order: Vec<usize> = Vec::with_capacity(cap);
             let mut reps: Vec<usize> = Vec::with_capacity(cap);
             let scale = self.cell_scale;
+            let offsets = self.offsets(nf);
             let estimate = self.ranking == Ranking::Estimate;
+            let horizon = self.horizon;
             let per_cell = self.per_cell;
             for k in 0..n {
                 let (lo, vals) = match self.radius {
@@ -352,7 +417,11 @@ impl StateBeam {
                         if k + 1 == n {
                             sanitize(problem.finish(&c.cp))
                         } else if estimate {
-                            sanitize(problem.partial_cost(&c.cp) + problem.cost_to_go(&c.cp))
+                            let togo = match horizon {
+                                Some(h) => problem.cost_to_go_over(&c.cp, h),
+                                None => problem.cost_to_go(&c.cp),
+                            };
+                            sanitize(problem.partial_cost(&c.cp) + togo)
                         } else {
                             sanitize(problem.partial_cost(&c.cp))
                         }
@@ -361,8 +430,8 @@ impl StateBeam {
                     };
                     if c.ok {
                         problem.state_features(&c.cp, f);
-                        for (q, &v) in key.iter_mut().zip(f.iter()) {
-                            let z = (v / scale).floor();
+                        for ((q, &v), &o) in key.iter_mut().zip(f.iter()).zip(&offsets) {
+                            let z = (v / scale + o).floor();
                             if z.is_finite() && z.abs() < 9e15 {
                                 *q = z as i64;
                             } else {
@@ -434,6 +503,32 @@ impl StateBeam {
                     break;
                 }
                 // 3. Rank under the cap.
+                let mixed = ((cells as f64 * self.estimate_share).round() as usize).min(cells);
+                if mixed > 0 && reps.len() > cells {
+                    // The cheapest `cells - mixed` by partial cost stay; the rest of the cap
+                    // goes to the best of the others by estimate (ties by index).
+                    let keep = cells - mixed;
+                    for &i in &reps[keep..] {
+                        cands[i].screened = true;
+                    }
+                    let estimate = |c: &mut Cand<P::Checkpoint>| {
+                        if c.screened {
+                            let togo = match horizon {
+                                Some(h) => problem.cost_to_go_over(&c.cp, h),
+                                None => problem.cost_to_go(&c.cp),
+                            };
+                            c.score = sanitize(c.partial + togo);
+                        }
+                    };
+                    if self.parallel {
+                        cands[..count].par_iter_mut().for_each(estimate);
+                    } else {
+                        cands[..count].iter_mut().for_each(estimate);
+                    }
+                    reps[keep..].sort_unstable_by(|&a, &b| {
+                        cands[a].score.total_cmp(&cands[b].score).then(a.cmp(&b))
+                    });
+                }
                 if self.completes() && reps.len() > cells {
                     let screened = self.screen_count(cells).min(reps.len());
                     for &i in &reps[..screened] {
@@ -548,6 +643,28 @@ mod tests {
     use crate::beam::tests::{dp_optimum, grid, Track, TARGET};
     use crate::Staged;
 
+    /// Runs `sb` from `starts` with and without threads and checks what every run must
+    /// give: bit-identical results, within its budget, the true cost of its schedule, no
+    /// better than the DP optimum `opt` and no worse than any start. Returns the run.
+    fn checked_run(sb: &StateBeam, starts: &[Vec<f64>], opt: f64) -> StateBeamResult {
+        let g = grid();
+        let r = sb.minimize(&Track, &g, starts).unwrap();
+        assert!(r.evaluations <= sb.max_evals, "{sb:?}: {r:?}");
+        assert!(r.f >= opt - 1e-9, "{sb:?}: {} below the optimum {opt}", r.f);
+        assert_eq!(r.f, Track.cost_plain(&r.x));
+        for s in starts {
+            assert!(r.f <= Track.cost_plain(s), "{sb:?}: worse than a start");
+        }
+        let seq = StateBeam {
+            parallel: false,
+            ..sb.clone()
+        }
+        .minimize(&Track, &g, starts)
+        .unwrap();
+        assert_eq!(seq, r);
+        r
+    }
+
     #[test]
     fn exact_cells_find_the_dp_optimum() {
         let g = grid();
@@ -577,6 +694,124 @@ mod tests {
     }
 
     #[test]
+    fn a_cell_offset_shifts_the_grid() {
+        let g = grid();
+        let opt = dp_optimum();
+        let base = StateBeam {
+            cell_scale: 2.0,
+            max_evals: 300,
+            ..StateBeam::default()
+        };
+        let r0 = base.minimize(&Track, &g, &[]).unwrap();
+        // A whole-cell shift renames the cells: the same merges, the same answer.
+        let r1 = StateBeam {
+            cell_offset: 1.0,
+            ..base.clone()
+        }
+        .minimize(&Track, &g, &[])
+        .unwrap();
+        assert_eq!(r1, r0);
+        // Integer states in cells of 1: any shift still merges equal states only (exact DP).
+        let exact = StateBeam {
+            max_evals: 1_000_000,
+            max_cells: 100_000,
+            cell_offset: 0.5,
+            ..StateBeam::default()
+        };
+        let r = exact.minimize(&Track, &g, &[]).unwrap();
+        assert!((r.f - opt).abs() < 1e-9, "{} vs {opt}", r.f);
+        // Half-cell shifts and seeded jitters change the merges of coarse cells; each run is
+        // within budget, a true cost and bit-identical without threads.
+        let mut differ = false;
+        for (offset, jitter) in [(0.5, 0), (0.0, 7), (0.25, 11)] {
+            let sb = StateBeam {
+                cell_offset: offset,
+                cell_jitter: jitter,
+                ..base.clone()
+            };
+            let off = sb.offsets(2);
+            assert!(
+                off.iter().all(|o| (offset..offset + 1.0).contains(o)),
+                "{off:?}"
+            );
+            if jitter != 0 {
+                assert_ne!(off[0], off[1]);
+                assert_eq!(off, sb.offsets(2));
+            }
+            let r = checked_run(&sb, &[], opt);
+            differ |= r.merged != r0.merged || r.f != r0.f;
+        }
+        assert!(differ, "no shift changed the merges");
+    }
+
+    #[test]
+    fn a_horizon_selects_the_problems_horizon_estimate() {
+        let g = grid();
+        let opt = dp_optimum();
+        let x0 = [1.0, 1.0, 0.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 2.0];
+        let base = StateBeam {
+            ranking: Ranking::Estimate,
+            max_evals: 60,
+            ..StateBeam::default()
+        };
+        let r0 = base.minimize(&Track, &g, &[x0.to_vec()]).unwrap();
+        let mut differ = false;
+        for h in [0.5, 2.0, 8.0] {
+            let sb = StateBeam {
+                horizon: Some(h),
+                ..base.clone()
+            };
+            let r = checked_run(&sb, &[x0.to_vec()], opt);
+            differ |= r.f != r0.f || r.merged != r0.merged;
+            // Only the estimate ranking reads it.
+            let partial = |horizon| StateBeam {
+                ranking: Ranking::Partial,
+                horizon,
+                ..base.clone()
+            };
+            assert_eq!(
+                partial(Some(h)).minimize(&Track, &g, &[]).unwrap(),
+                partial(None).minimize(&Track, &g, &[]).unwrap()
+            );
+        }
+        assert!(differ, "no horizon changed the ranking");
+    }
+
+    #[test]
+    fn an_estimate_share_mixes_the_rankings() {
+        let g = grid();
+        let opt = dp_optimum();
+        let x0 = [1.0, 1.0, 0.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 2.0];
+        let base = StateBeam {
+            max_evals: 60,
+            ..StateBeam::default()
+        };
+        let r0 = base.minimize(&Track, &g, &[x0.to_vec()]).unwrap();
+        assert!(r0.capped > 0);
+        // Track's own estimate is 0: the estimate is the partial cost, so any share ranks as
+        // the partial cost does.
+        for share in [0.5, 1.0] {
+            let sb = StateBeam {
+                estimate_share: share,
+                ..base.clone()
+            };
+            assert_eq!(sb.minimize(&Track, &g, &[x0.to_vec()]).unwrap(), r0);
+        }
+        // With its horizon estimate (a speed penalty) the shared part of the cap changes.
+        let mut differ = false;
+        for (share, h) in [(0.25, 2.0), (0.5, 2.0), (1.0, 8.0)] {
+            let sb = StateBeam {
+                estimate_share: share,
+                horizon: Some(h),
+                ..base.clone()
+            };
+            let r = checked_run(&sb, &[x0.to_vec()], opt);
+            differ |= r.f != r0.f || r.x != r0.x;
+        }
+        assert!(differ, "no estimate share changed the beam");
+    }
+
+    #[test]
     fn capped_and_coarse_cells_stay_near_the_optimum_within_budget() {
         let g = grid();
         let opt = dp_optimum();
@@ -595,24 +830,13 @@ mod tests {
                     max_evals: budget,
                     ..StateBeam::default()
                 };
-                let r = sb.minimize(&Track, &g, &[x0.to_vec()]).unwrap();
+                let r = checked_run(&sb, &[x0.to_vec()], opt);
                 assert!(r.cells > 0);
-                assert!(r.evaluations <= budget, "{ranking:?} {scale}: {r:?}");
-                assert!(r.f <= f0);
-                assert!(r.f >= opt - 1e-9);
-                assert_eq!(r.f, Track.cost_plain(&r.x));
                 assert!(
                     r.f <= 2.0 * opt + 1e-9,
                     "{ranking:?} scale {scale} budget {budget}: {} vs optimum {opt}",
                     r.f
                 );
-                let seq = StateBeam {
-                    parallel: false,
-                    ..sb.clone()
-                }
-                .minimize(&Track, &g, &[x0.to_vec()])
-                .unwrap();
-                assert_eq!(seq, r);
             }
         }
         // A budget below one cell keeps the start.
@@ -638,27 +862,14 @@ mod tests {
                 max_evals: 200,
                 ..StateBeam::default()
             };
-            let r = sb.minimize(&Track, &g, &[x0.to_vec()]).unwrap();
-            assert!(
-                r.f < f0 && r.f >= opt - 1e-9,
-                "{ranking:?}: {} vs {f0}",
-                r.f
-            );
-            assert_eq!(r.f, Track.cost_plain(&r.x));
-            assert!(r.evaluations <= 200);
+            let r = checked_run(&sb, &[x0.to_vec()], opt);
+            assert!(r.f < f0, "{ranking:?}: {} vs {f0}", r.f);
             // Three values per stage: the cap fits more prefixes than with all seven.
             let all = StateBeam {
                 radius: None,
                 ..sb.clone()
             };
             assert!(sb.cells_for(&g, 200, 1, 4096) > all.cells_for(&g, 200, 1, 4096));
-            let seq = StateBeam {
-                parallel: false,
-                ..sb.clone()
-            }
-            .minimize(&Track, &g, &[x0.to_vec()])
-            .unwrap();
-            assert_eq!(seq, r);
         }
     }
 
@@ -680,6 +891,23 @@ mod tests {
             },
             StateBeam {
                 per_cell: 0,
+                ..StateBeam::default()
+            },
+            StateBeam {
+                cell_offset: f64::NAN,
+                ..StateBeam::default()
+            },
+            StateBeam {
+                horizon: Some(0.0),
+                ..StateBeam::default()
+            },
+            StateBeam {
+                estimate_share: 1.5,
+                ..StateBeam::default()
+            },
+            StateBeam {
+                estimate_share: 0.5,
+                ranking: Ranking::Estimate,
                 ..StateBeam::default()
             },
             StateBeam {

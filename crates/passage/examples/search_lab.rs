@@ -23,22 +23,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         max_evals: sc.raw.optimizer.max_evals,
         beam_fraction: sc.raw.optimizer.beam_fraction,
         state_beam_fraction: sc.raw.optimizer.state_beam_fraction,
-        state_beam: optim::StateBeam {
-            cell_scale: sc.raw.optimizer.state_beam_cell_scale,
-            ..optim::StateBeam::default()
-        },
+        state_beam: sc.state_beam(),
+        state_beam_scales: sc.raw.optimizer.state_beam_cell_scales.clone(),
+        basin_stall: sc.raw.optimizer.basin_stall_fraction,
         ..Portfolio::default()
     };
     let mut cases: Vec<String> = sc.cases.iter().map(|c| c.name.clone()).collect();
     let mut seeds: Vec<u64> = vec![1];
     let mut verbose = false;
+    let mut nested = false;
     // Without `budget=`, each case runs with its own budget (`Scenario::max_evals`).
     let mut budget_given = false;
     let mut record: Option<String> = None;
     let mut dp: Option<usize> = None;
+    let mut dp_ils: Option<usize> = None;
     let mut dp_start: Vec<f64> = Vec::new();
     let mut cells: Option<[f64; 7]> = None;
     let mut ctg: Option<f64> = None;
+    // `turn=` replaces the scenario's lane-aware cost-to-go (`optimizer.state_beam_turn_s`).
+    let mut turn: Option<f64> = None;
+    let mut turn_aim: Option<f64> = None;
+    let mut turn_look: Option<f64> = None;
     let args: Vec<String> = args.collect();
     let how = args
         .iter()
@@ -61,6 +66,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "random" => pf.random_starts = v.parse()?,
             "cma" => pf.cma_runs = v.parse()?,
             "ils_chains" => pf.ils_chains = v.parse()?,
+            "race" => pf.race_fraction = v.parse()?,
+            "basin_stall" => pf.basin_stall = v.parse()?,
             "phase1" => pf.phase1_fraction = v.parse()?,
             "beam" => pf.beam_fraction = v.parse()?,
             "beam_width" => pf.beam_max_width = v.parse()?,
@@ -78,10 +85,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "sb" => pf.state_beam_fraction = v.parse()?,
             "sb_scale" => pf.state_beam.cell_scale = v.parse()?,
             "sb_cells" => pf.state_beam.cells = v.parse()?,
+            "sb_mix" => pf.state_beam.estimate_share = v.parse()?,
+            "sb_horizon" => pf.state_beam.horizon = Some(v.parse()?),
+            "sb_offset" => pf.state_beam.cell_offset = v.parse()?,
+            "sb_jitter" => pf.state_beam.cell_jitter = v.parse()?,
             "sb_max_cells" => pf.state_beam.max_cells = v.parse()?,
             "sb_screen" => pf.state_beam.screen = v.parse()?,
             "sb_per_cell" => pf.state_beam.per_cell = v.parse()?,
             "sb_radius" => pf.state_beam.radius = Some(v.parse()?),
+            // A DP ensemble: the cell scales of state beams sharing the state-beam share.
+            "sb_scales" => {
+                pf.state_beam_scales = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?
+            }
+            // Nested bounds as in the matrix: a case starts from the best schedule (same
+            // seed) of the cases nested below it, which run first when named in `cases=`.
+            "nested" => nested = v == "1",
             "sb_rank" => {
                 pf.state_beam.ranking = match v {
                     "partial" => optim::Ranking::Partial,
@@ -96,10 +114,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             // The state beam alone with this budget (no starts): cost, equivalents, cells.
             "dp" => dp = Some(v.parse()?),
+            "dp_ils" => dp_ils = Some(v.parse()?),
             // A start of the DP-alone run (degrees per hold, comma-separated): with
             // `sb_radius=` the DP searches that schedule's neighbourhood.
             "dp_start" => dp_start = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?,
             "ctg" => ctg = Some(v.parse()?),
+            // The lane-aware cost-to-go (passage::objective::TurnModel) over this horizon [s].
+            "turn" => turn = Some(v.parse()?),
+            // Its pursuit: course error over this many yaw lags; look-ahead in ship lengths.
+            "turn_aim" => turn_aim = Some(v.parse()?),
+            "turn_look" => turn_look = Some(v.parse()?),
             // The passage's state cells (7 sizes, see passage::objective::STATE_CELLS).
             "state_cells" => {
                 let c: Vec<f64> = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
@@ -164,8 +188,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let lattice = sc.raw.control.lattice_deg;
     // A case's objective with the lab's state-cell and cost-to-go overrides.
-    let lab_passage = |case| {
-        let mut p = sc.passage(case);
+    let lab_passage = |case: &passage::CaseDef| {
+        let mut p = sc.search_passage(case);
+        if let Some(h) = turn {
+            let mut m = p.turn_model(case.rudder_max_deg, h);
+            if let Some(a) = turn_aim {
+                m.aim_s = a * m.lag_s;
+            }
+            if let Some(l) = turn_look {
+                m.look_m = l * p.ship.particulars.lpp;
+            }
+            p.turn_model = Some(m);
+        }
         if let Some(c) = cells {
             p.state_cells = c;
         }
@@ -180,43 +214,95 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let p = lab_passage(case);
             let max = case.rudder_max_deg;
             let grid = optim::Grid::new(&Bounds::uniform(p.orders(), -max, max)?, lattice)?;
-            let sb = optim::StateBeam {
-                max_evals: budget,
-                ..pf.state_beam.clone()
-            };
-            let t0 = Instant::now();
-            let from: Vec<Vec<f64>> = if dp_start.is_empty() {
-                Vec::new()
+            // With `sb_scales=`, one run per scale, each on the whole budget.
+            let scales = if pf.state_beam_scales.is_empty() {
+                vec![pf.state_beam.cell_scale]
             } else {
-                vec![dp_start.clone()]
+                pf.state_beam_scales.clone()
             };
-            let r = sb.minimize(&p, &grid, &from)?;
-            let deg: Vec<i64> = r.x.iter().map(|v| v.round() as i64).collect();
-            println!(
-                "{name:<28} dp cost {:>9.1} evals {:>6} cells {:>5} merged {} capped {} wall {:.2}s\n    {deg:?}",
-                r.f,
-                r.evaluations,
-                r.cells,
-                r.merged,
-                r.capped,
-                t0.elapsed().as_secs_f64()
-            );
+            for scale in scales {
+                let sb = optim::StateBeam {
+                    max_evals: budget,
+                    cell_scale: scale,
+                    ..pf.state_beam.clone()
+                };
+                let t0 = Instant::now();
+                let from: Vec<Vec<f64>> = if dp_start.is_empty() {
+                    Vec::new()
+                } else {
+                    vec![dp_start.clone()]
+                };
+                let r = sb.minimize(&p, &grid, &from)?;
+                if let Some(m) = &p.turn_model {
+                    println!("    {m:?}");
+                }
+                let deg: Vec<i64> = r.x.iter().map(|v| v.round() as i64).collect();
+                println!(
+                    "{name:<28} dp scale {scale} cost {:>9.1} evals {:>6} cells {:>5} merged {} capped {} wall {:.2}s\n    {deg:?}",
+                    r.f,
+                    r.evaluations,
+                    r.cells,
+                    r.merged,
+                    r.capped,
+                    t0.elapsed().as_secs_f64()
+                );
+                // With `dp_ils=EVALS`: one iterated-local-search chain of that many
+                // evaluations from the DP's answer per seed (where each basin leads).
+                if let Some(evals) = dp_ils {
+                    let cache = StagedCache::new(&p, 512);
+                    for &seed in &seeds {
+                        let ils = optim::IteratedLocalSearch {
+                            max_evals: evals,
+                            seed,
+                            settings: pf.ils,
+                            parallel: true,
+                        };
+                        let (x, f, e) = ils.minimize(|x: &[f64]| cache.cost(x), &r.x, &grid)?;
+                        let deg: Vec<i64> = x.iter().map(|v| v.round() as i64).collect();
+                        println!("    ils seed {seed} cost {f:>9.1} evals {e} {deg:?}");
+                    }
+                }
+            }
         }
         return Ok(());
     }
     let mut sum = std::collections::HashMap::<String, Vec<f64>>::new();
-    for name in &cases {
+    // Best (cost, schedule) per (case index, seed), for the nested starts.
+    let mut done = std::collections::HashMap::<(usize, u64), (f64, Vec<f64>)>::new();
+    let mut run_order: Vec<String> = cases.clone();
+    if nested {
+        // Smaller rudder limits first (stable: otherwise as named).
+        let limit = |n: &String| sc.case(n).map_or(0.0, |c| c.rudder_max_deg);
+        run_order.sort_by(|a, b| limit(a).total_cmp(&limit(b)));
+    }
+    let cpu0 = cpu_s();
+    for name in &run_order {
         let case = sc.case(name).ok_or("no such case")?;
+        let ci = sc.cases.iter().position(|c| c.name == *name).unwrap_or(0);
         let p = lab_passage(case);
         let n = p.orders();
         let max = case.rudder_max_deg;
         let b = Bounds::uniform(n, -max, max)?;
         let (st, random) = sc.starts(case);
-        let starts: Vec<Start> = st
+        let base: Vec<Start> = st
             .into_iter()
             .map(|(label, x)| Start { label, x })
             .collect();
         for &seed in &seeds {
+            let mut starts = base.clone();
+            if nested {
+                let best = sc
+                    .nested_below(ci)
+                    .into_iter()
+                    .filter_map(|o| done.get(&(o, seed)).map(|r| (o, r)))
+                    .min_by(|a, b| a.1 .0.total_cmp(&b.1 .0));
+                if let Some((o, (_, x))) = best {
+                    starts.push(Start {
+                        label: format!("nested:{}", sc.cases[o].name),
+                        x: x.clone(),
+                    });
+                }
+            }
             let cache = StagedCache::new(&p, 512);
             let pfs = Portfolio {
                 seed,
@@ -275,6 +361,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 println!("    {deg:?}");
             }
             sum.entry(name.clone()).or_default().push(r.f);
+            done.insert((ci, seed), (r.f, r.x.clone()));
             if let Some(path) = &record {
                 let path = Path::new(path);
                 let mut bk = passage::best_known::BestKnown::load(path)?;
@@ -294,6 +381,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
     }
+    println!("CPU {:.1} s", cpu_s() - cpu0);
     for name in &cases {
         let v = &sum[name];
         let mean = v.iter().sum::<f64>() / v.len() as f64;
@@ -301,4 +389,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("SUMMARY {name:<28} mean {mean:>9.1} min {min:>9.1}");
     }
     Ok(())
+}
+
+/// User + system CPU seconds of this process so far (Linux `/proc/self/stat`; 0 elsewhere).
+fn cpu_s() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else {
+        return 0.0;
+    };
+    // Fields after the command name (which is in parentheses): utime and stime are the
+    // 12th and 13th of them, in clock ticks (100 per second on Linux).
+    let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let tick = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok()).unwrap_or(0.0);
+    (tick(11) + tick(12)) / 100.0
 }

@@ -169,6 +169,27 @@ pub struct OptimizerSection {
     /// (`passage::objective::STATE_CELLS`), in `(0, 1000]`. Default 1.
     #[serde(default = "default_cell_scale")]
     pub state_beam_cell_scale: f64,
+    /// Portfolio: a **DP ensemble**, one state beam per cell scale (each in `(0, 1000]`, at
+    /// most 16), splitting the state-beam share evenly; every answer is a chain candidate.
+    /// Which basin a state beam ends in depends on its cell grid, so several grids are several
+    /// draws. Empty (default): one state beam at `state_beam_cell_scale`.
+    #[serde(default)]
+    pub state_beam_cell_scales: Vec<f64>,
+    /// Portfolio: **basin switching** (`optim::Portfolio::basin_stall`), as a fraction of the
+    /// chains' budget in `[0, 1]`: an iterated-local-search chain that finds no better point
+    /// for that many evaluations gives its basin up, and a new chain starts from the next best
+    /// distinct point of the beams, the state beam(s) and Hooke–Jeeves with what is left.
+    /// 0 (default): off.
+    #[serde(default)]
+    pub basin_stall_fraction: f64,
+    /// Portfolio: the state beam's **lane-aware ranking**, a horizon in seconds in
+    /// `[0, 1800]`: above 0 the state beam ranks its cells by the partial cost plus the
+    /// cost-to-go of `passage::objective::TurnModel` over that horizon (a kinematic ship that
+    /// turns back to the centre line ahead no faster than this ship can), instead of by the
+    /// partial cost alone, so that a prefix that swings wide before a bend is not dropped as
+    /// the costliest so far. 0 (default): the partial cost.
+    #[serde(default)]
+    pub state_beam_turn_s: f64,
 }
 
 /// One entry of `optimizer.starts` (the kit's start points).
@@ -189,6 +210,9 @@ impl Default for OptimizerSection {
             beam_fraction: default_beam_fraction(),
             state_beam_fraction: 0.0,
             state_beam_cell_scale: default_cell_scale(),
+            state_beam_cell_scales: Vec::new(),
+            basin_stall_fraction: 0.0,
+            state_beam_turn_s: 0.0,
         }
     }
 }

@@ -447,6 +447,39 @@ impl Scenario {
                 "expected a factor in (0, 1000]",
             ));
         }
+        if o.state_beam_cell_scales.len() > 16 {
+            return Err(bad(
+                "optimizer.state_beam_cell_scales",
+                &format!("{} scales", o.state_beam_cell_scales.len()),
+                "expected at most 16 cell scales",
+            ));
+        }
+        if let Some((i, v)) = o
+            .state_beam_cell_scales
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !(**v > 0.0 && **v <= 1000.0))
+        {
+            return Err(bad(
+                &format!("optimizer.state_beam_cell_scales[{i}]"),
+                v,
+                "expected a factor in (0, 1000]",
+            ));
+        }
+        if !(0.0..=1.0).contains(&o.basin_stall_fraction) {
+            return Err(bad(
+                "optimizer.basin_stall_fraction",
+                &o.basin_stall_fraction,
+                "expected a share in [0, 1] (0: off)",
+            ));
+        }
+        if !(0.0..=1800.0).contains(&o.state_beam_turn_s) {
+            return Err(bad(
+                "optimizer.state_beam_turn_s",
+                &o.state_beam_turn_s,
+                "expected a horizon in [0, 1800] s (0: rank by the partial cost)",
+            ));
+        }
         let hj = raw.optimizer.hj_initial_step_deg / raw.control.lattice_deg;
         if !(hj >= 1.0 && (hj - hj.round()).abs() < 1e-9) {
             return Err(bad(
@@ -487,20 +520,10 @@ impl Scenario {
                         ),
                     ));
                 }
-                if let Some((j, v)) = schedule
-                    .iter()
-                    .enumerate()
-                    .find(|(_, v)| v.abs() > case.rudder_max_deg)
-                {
-                    return Err(bad(
-                        &format!("optimizer.starts[{i}].schedule[{j}]"),
-                        v,
-                        &format!(
-                            "outside ±{} deg, the rudder bound of case {}",
-                            case.rudder_max_deg, case.name
-                        ),
-                    ));
-                }
+                // The same check and wording as every other door that takes a schedule.
+                front::scenario::rudder_orders(schedule, case.rudder_max_deg, &case.name, |j| {
+                    format!("optimizer.starts[{i}].schedule[{j}]")
+                })?;
             }
         }
         Ok(Scenario {
@@ -513,6 +536,34 @@ impl Scenario {
             methods,
             n,
         })
+    }
+
+    /// The case's objective as the searches see it: [`Scenario::passage`] with the lane-aware
+    /// cost-to-go of `optimizer.state_beam_turn_s` when that is set (read only by the state
+    /// beam's Estimate ranking, [`Scenario::state_beam`]; the cost is the same bit for bit).
+    pub fn search_passage(&self, case: &CaseDef) -> Passage<'_> {
+        let mut p = self.passage(case);
+        let turn_s = self.raw.optimizer.state_beam_turn_s;
+        if turn_s > 0.0 {
+            p.turn_model = Some(p.turn_model(case.rudder_max_deg, turn_s));
+        }
+        p
+    }
+
+    /// The state beam's settings from `[optimizer]`: the cell scale, and the Estimate ranking
+    /// (by [`Scenario::search_passage`]'s cost-to-go) when `state_beam_turn_s` is set, else
+    /// the partial cost. Its budget is the portfolio's share.
+    pub fn state_beam(&self) -> optim::StateBeam {
+        let o = &self.raw.optimizer;
+        optim::StateBeam {
+            cell_scale: o.state_beam_cell_scale,
+            ranking: if o.state_beam_turn_s > 0.0 {
+                optim::Ranking::Estimate
+            } else {
+                optim::Ranking::Partial
+            },
+            ..optim::StateBeam::default()
+        }
     }
 
     /// The objective of one case.
@@ -554,6 +605,7 @@ impl Scenario {
             rudder_change_weight: self.raw.objective.rudder_change_weight,
             state_cells: objective::STATE_CELLS,
             cost_to_go_s: objective::COST_TO_GO_S,
+            turn_model: None,
         }
     }
 
@@ -824,7 +876,8 @@ impl Scenario {
         evaluated: &(dyn Fn(f64) + Sync),
     ) -> Result<CaseRun, ScenarioError> {
         let t0 = Instant::now();
-        let passage = self.passage(case);
+        let o = &self.raw.optimizer;
+        let passage = self.search_passage(case);
         let n = passage.orders();
         let lattice = self.raw.control.lattice_deg;
         let max = case.rudder_max_deg;
@@ -840,7 +893,6 @@ impl Scenario {
             evaluated(c);
             c
         };
-        let o = &self.raw.optimizer;
         let max_evals = self.max_evals(case);
         let points: Vec<Vec<f64>> = starts.iter().map(|(_, x)| x.clone()).collect();
         let (x, evaluations, best_start, quality, convergence) = match method {
@@ -908,10 +960,9 @@ impl Scenario {
                     ils_chains: o.ils_chains,
                     beam_fraction: o.beam_fraction,
                     state_beam_fraction: o.state_beam_fraction,
-                    state_beam: optim::StateBeam {
-                        cell_scale: o.state_beam_cell_scale,
-                        ..optim::StateBeam::default()
-                    },
+                    state_beam: self.state_beam(),
+                    state_beam_scales: o.state_beam_cell_scales.clone(),
+                    basin_stall: o.basin_stall_fraction,
                     ..optim::Portfolio::default()
                 };
                 let st: Vec<optim::Start> = starts
@@ -956,38 +1007,42 @@ impl Scenario {
         })
     }
 
-    /// Evaluates a given schedule on a case (the `shiproute evaluate` command): checks its
-    /// length and bound and records the passage.
-    pub fn evaluate(&self, case: &CaseDef, schedule_deg: &[f64]) -> Result<CaseRun, ScenarioError> {
-        let t0 = Instant::now();
+    /// Checks a given schedule against a case, as [`Scenario::evaluate`] does: one order per
+    /// hold, each finite and within the case's rudder bound
+    /// ([`front::scenario::rudder_orders`], the one wording of the bound). `field` names the
+    /// schedule in the message (`--schedule` for the CLI, `x` for Python), so that every door
+    /// says the same thing about the same schedule.
+    pub fn check_schedule(
+        &self,
+        case: &CaseDef,
+        schedule_deg: &[f64],
+        field: &str,
+    ) -> Result<(), FieldError> {
         let passage = self.passage(case);
         let n = passage.orders();
         if schedule_deg.len() != n {
-            return Err(Problem::from(FieldError::new(
-                "schedule",
+            return Err(FieldError::new(
+                field,
                 format!("{} orders", schedule_deg.len()),
                 format!(
                     "case {} needs {n} orders (one per {} s hold)",
                     case.name, passage.hold
                 ),
-            ))
-            .in_file(&self.file));
+            ));
         }
-        if let Some((j, v)) = schedule_deg
-            .iter()
-            .enumerate()
-            .find(|(_, v)| !(v.is_finite() && v.abs() <= case.rudder_max_deg))
-        {
-            return Err(Problem::from(FieldError::new(
-                format!("schedule[{j}]"),
-                v,
-                format!(
-                    "expected a finite order within ±{} deg",
-                    case.rudder_max_deg
-                ),
-            ))
-            .in_file(&self.file));
-        }
+        front::scenario::rudder_orders(schedule_deg, case.rudder_max_deg, &case.name, |j| {
+            format!("{field}[{j}]")
+        })
+    }
+
+    /// Evaluates a given schedule on a case (the `shiproute evaluate` command): checks its
+    /// length and bound ([`Scenario::check_schedule`], the field named `schedule` in this
+    /// file) and records the passage.
+    pub fn evaluate(&self, case: &CaseDef, schedule_deg: &[f64]) -> Result<CaseRun, ScenarioError> {
+        let t0 = Instant::now();
+        self.check_schedule(case, schedule_deg, "schedule")
+            .map_err(|e| Problem::from(e).in_file(&self.file))?;
+        let passage = self.passage(case);
         let (cost, record) = passage.record(schedule_deg);
         let mut summary = CaseResult::new(
             self,

@@ -60,6 +60,39 @@ pub struct Passage<'a> {
     /// Horizon of the cost-to-go estimate of [`optim::StateBeam`]
     /// ([`Sequential::cost_to_go`]) \[s\]; default [`COST_TO_GO_S`].
     pub cost_to_go_s: f64,
+    /// The lane-aware cost-to-go model ([`TurnModel`], [`Passage::turn_model`]); `None`
+    /// (default): the straight-course estimate over `cost_to_go_s`.
+    pub turn_model: Option<TurnModel>,
+}
+
+/// A cheap kinematic model of the ship steering back to the lane, for the cost-to-go estimate
+/// of [`optim::StateBeam`] ([`Sequential::cost_to_go`]).
+///
+/// The ship keeps its speed through the water and its drift angle (so wind and current set it
+/// as at the checkpoint), and a pursuit helmsman turns its course over ground toward the
+/// centre-line point `look_m` ahead: the commanded yaw rate is the course error over
+/// `aim_s`, at most `max_rate`, and the yaw rate follows it with the first-order lag
+/// `lag_s`. With `aim_s` = 2 `lag_s` (the default) the heading loop T ṙ + r = e/(2T) has
+/// damping ratio 1/√2 (a response without overshoot to speak of). `max_rate` and `lag_s` are the
+/// ship's own ([`Passage::turn_model`]: its yaw rate under the hardest rudder order), so the
+/// model turns no faster than the ship can: a prefix that approaches a bend on the centre line
+/// too fast to make it is charged the overshoot the straight-course estimate cannot see, and
+/// one that swings wide first is charged its smaller excursion. The cost is the passage's
+/// integrand |XTE| + w·d_out by the trapezoidal rule at `step_s`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TurnModel {
+    /// Horizon \[s\] (at most the rest of the passage).
+    pub horizon_s: f64,
+    /// Largest yaw rate \[rad/s\].
+    pub max_rate: f64,
+    /// Yaw-rate lag \[s\] (> 0).
+    pub lag_s: f64,
+    /// Look-ahead of the pursuit along the centre line \[m\].
+    pub look_m: f64,
+    /// The pursuit's commanded yaw rate is the course error over this time \[s\] (> 0).
+    pub aim_s: f64,
+    /// Integration step \[s\] (> 0).
+    pub step_s: f64,
 }
 
 /// Everything the rest of a passage needs at a hold boundary (the [`Staged`] checkpoint):
@@ -265,6 +298,89 @@ impl Passage<'_> {
         -k_psi * e.to_degrees() - k_psi * t_d * s.r.to_degrees()
     }
 
+    /// The ship's [`TurnModel`] for orders up to ±`rudder_max_deg` over `horizon_s`: from the
+    /// initial state (straight, at speed) it holds the hardest starboard order for 600 s;
+    /// `max_rate` is the largest yaw rate reached and `lag_s` the time to reach
+    /// 1 − 1/e of it (a Nomoto-like time constant, the rudder's travel included). The
+    /// look-ahead is 2 ship lengths (the shortest of the rollout helmsmen's) and the step 5 s.
+    pub fn turn_model(&self, rudder_max_deg: f64, horizon_s: f64) -> TurnModel {
+        let orders = Orders {
+            rudder: rudder_max_deg.abs().to_radians(),
+            n: self.n,
+        };
+        let mut s = self.init;
+        let steps = (600.0 / self.dt).round().max(1.0) as usize;
+        let mut max_rate = 0.0f64;
+        let mut t_of = Vec::with_capacity(steps);
+        for j in 0..steps {
+            s = step(self.ship, &self.env, &s, &orders, self.dt);
+            if !s.is_finite() {
+                break;
+            }
+            max_rate = max_rate.max(s.r.abs());
+            t_of.push(((j + 1) as f64 * self.dt, s.r.abs()));
+        }
+        let target = (1.0 - (-1.0f64).exp()) * max_rate;
+        let lag_s = t_of
+            .iter()
+            .find(|&&(_, r)| r >= target)
+            .map_or(self.hold, |&(t, _)| t)
+            .max(self.dt);
+        TurnModel {
+            horizon_s,
+            max_rate,
+            lag_s,
+            look_m: 2.0 * self.ship.particulars.lpp,
+            aim_s: 2.0 * lag_s,
+            step_s: 5.0,
+        }
+    }
+
+    /// The [`TurnModel`] estimate of the cost still to come from `cp` (see there).
+    pub fn turning_cost_to_go(&self, cp: &Checkpoint, m: &TurnModel) -> f64 {
+        let s = &cp.state;
+        let left = self.steps as f64 * self.dt - (s.t - self.init.t);
+        let tau = m.horizon_s.min(left);
+        if tau.is_nan() || tau <= 0.0 {
+            return 0.0;
+        }
+        let centre = self.lane.centre_line();
+        let c = &self.env.0;
+        let (sn, cs) = s.psi.sin_cos();
+        // Velocity through the water (north, east), its speed and its drift from the heading.
+        let wn = s.u * cs - s.v * sn;
+        let we = s.u * sn + s.v * cs;
+        let speed = wn.hypot(we);
+        let drift = we.atan2(wn) - s.psi;
+        let mut psi = s.psi;
+        let mut r = s.r;
+        let mut g = self.cg(s);
+        let (mut vn, mut ve) = (wn + c.current_north, we + c.current_east);
+        let steps = (tau / m.step_s).ceil().max(1.0);
+        let h = tau / steps;
+        let decay = (-h / m.lag_s).exp();
+        let w = self.outside_weight;
+        let mut pos = self.lane.locate(g);
+        let mut prev = pos.cross_track.abs() + w * self.lane.outside_distance(g);
+        let mut sum = 0.0;
+        for _ in 0..steps as usize {
+            let aim = centre.point_at(pos.chainage + m.look_m);
+            let err = shipdyn::units::wrap_pi((aim.y - g.y).atan2(aim.x - g.x) - ve.atan2(vn));
+            let rc = (err / m.aim_s).clamp(-m.max_rate, m.max_rate);
+            r = rc + (r - rc) * decay;
+            psi += r * h;
+            let (sn, cs) = (psi + drift).sin_cos();
+            vn = speed * cs + c.current_north;
+            ve = speed * sn + c.current_east;
+            g = Vec2::new(g.x + vn * h, g.y + ve * h);
+            pos = self.lane.locate(g);
+            let now = pos.cross_track.abs() + w * self.lane.outside_distance(g);
+            sum += 0.5 * h * (prev + now);
+            prev = now;
+        }
+        sum
+    }
+
     /// Start point from a look-ahead helmsman: every `hold` seconds he orders
     /// δ = −K_ψ (ψ − ψ_d) − K_r T r toward the centre-line point 4 L ahead (K_ψ = 1.5,
     /// T = 20 s), snapped to `lattice` and clamped to ±`max`; simulated closed loop, so the
@@ -363,11 +479,31 @@ impl Sequential for Passage<'_> {
     /// the ship kept its speed over ground, its yaw rate and its drift: the cross-track
     /// distance grows at SOG · sin(χ − course of the lane), χ the course over ground turning
     /// at the yaw rate; 10 rectangle steps. It ranks a prefix that ends heading off the line
-    /// behind one that ends heading along it.
+    /// behind one that ends heading along it. With a [`Passage::turn_model`] set, the
+    /// lane-aware [`TurnModel`] estimate instead.
     fn cost_to_go(&self, cp: &Checkpoint) -> f64 {
+        match &self.turn_model {
+            Some(m) => self.turning_cost_to_go(cp, m),
+            None => self.straight_cost_to_go(cp, self.cost_to_go_s),
+        }
+    }
+
+    /// [`Sequential::cost_to_go`] over `stages` holds instead of its own horizon.
+    fn cost_to_go_over(&self, cp: &Checkpoint, stages: f64) -> f64 {
+        let horizon_s = stages * self.hold;
+        match &self.turn_model {
+            Some(m) => self.turning_cost_to_go(cp, &TurnModel { horizon_s, ..*m }),
+            None => self.straight_cost_to_go(cp, horizon_s),
+        }
+    }
+}
+
+impl Passage<'_> {
+    /// The straight-course estimate of [`Sequential::cost_to_go`] over `horizon_s`.
+    pub fn straight_cost_to_go(&self, cp: &Checkpoint, horizon_s: f64) -> f64 {
         let s = &cp.state;
         let left = self.steps as f64 * self.dt - (s.t - self.init.t);
-        let tau = self.cost_to_go_s.min(left);
+        let tau = horizon_s.min(left);
         if tau <= 0.0 {
             return 0.0;
         }

@@ -146,12 +146,54 @@ fn schedule_starts_and_bad_starts() {
 /// among the runs, never worse than the zero start.
 #[test]
 fn portfolio_with_the_state_beam_from_the_scenario_keys() {
-    let sc = scenario_with(
+    let sc = state_beam_scenario("state_beam_cell_scale = 5.0\n");
+    let a = runs_with_a_state_beam(&sc);
+    let plain = scenario(r#"["zero", "pilot"]"#, 1_500).unwrap();
+    let p = in_pool(2, || plain.run().unwrap());
+    for q in &p {
+        assert!(!q.convergence.iter().any(|t| t.method == "state-beam"));
+    }
+    assert_eq!(a.len(), p.len());
+}
+
+/// The state beam's lane-aware ranking through the scenario key: the same guarantees as
+/// any search with a state beam, and a different search from the partial-cost ranking.
+#[test]
+fn portfolio_with_the_lane_aware_state_beam_from_the_scenario_keys() {
+    let partial = state_beam_scenario("state_beam_cell_scale = 5.0\n");
+    let turn = state_beam_scenario("state_beam_cell_scale = 5.0\nstate_beam_turn_s = 60.0\n");
+    let a = runs_with_a_state_beam(&turn);
+    let p = in_pool(1, || partial.run().unwrap());
+    let dp = |runs: &[passage::CaseRun]| -> Vec<Vec<(usize, f64)>> {
+        runs.iter()
+            .map(|r| {
+                r.convergence
+                    .iter()
+                    .find(|t| t.method == "state-beam")
+                    .unwrap()
+                    .points
+                    .clone()
+            })
+            .collect()
+    };
+    assert_ne!(dp(&a), dp(&p), "the ranking changed no state beam");
+}
+
+/// The zero and pilot starts, 1 500 evaluations, beams on 10 % and the state beam on 15 %,
+/// and the `[optimizer]` lines `extra`.
+fn state_beam_scenario(extra: &str) -> Scenario {
+    scenario_with(
         r#"["zero", "pilot"]"#,
         1_500,
-        "beam_fraction = 0.1\nstate_beam_fraction = 0.15\nstate_beam_cell_scale = 5.0\n",
+        &format!("beam_fraction = 0.1\nstate_beam_fraction = 0.15\n{extra}"),
     )
-    .unwrap();
+    .unwrap()
+}
+
+/// Runs `sc` (a 1 500-evaluation budget) at 1 and 2 threads and checks what every search
+/// with a state beam must give: bit-identical results and traces, within budget, a
+/// state-beam trace, never worse than the zero start. Returns the 1-thread runs.
+fn runs_with_a_state_beam(sc: &Scenario) -> Vec<passage::CaseRun> {
     let a = in_pool(1, || sc.run().unwrap());
     let b = in_pool(2, || sc.run().unwrap());
     for (x, y) in a.iter().zip(&b) {
@@ -159,19 +201,28 @@ fn portfolio_with_the_state_beam_from_the_scenario_keys() {
         rx.wall_s = 0.0;
         ry.wall_s = 0.0;
         assert_eq!(rx, ry);
+        assert_eq!(x.convergence, y.convergence);
     }
-    let plain = scenario(r#"["zero", "pilot"]"#, 1_500).unwrap();
-    let p = in_pool(2, || plain.run().unwrap());
-    for (r, q) in a.iter().zip(&p) {
+    for r in &a {
         assert!(r.result.evaluations <= 1_500, "{}", r.result.evaluations);
         assert!(
             r.convergence.iter().any(|t| t.method == "state-beam"),
             "{}: no state-beam trace",
             r.result.name
         );
-        assert!(!q.convergence.iter().any(|t| t.method == "state-beam"));
         let case = sc.case(&r.result.name).unwrap();
         let zero = vec![0.0; sc.passage(case).orders()];
         assert!(r.result.cost <= sc.passage(case).cost(&zero));
     }
+    a
+}
+
+/// A DP ensemble (two cell scales) and basin switching through the scenario keys:
+/// bit-identical for 1 and 2 threads, within budget, a state-beam trace, never worse than the
+/// zero start.
+#[test]
+fn portfolio_with_a_dp_ensemble_and_basin_switching_from_the_scenario_keys() {
+    let sc =
+        state_beam_scenario("state_beam_cell_scales = [4.0, 6.0]\nbasin_stall_fraction = 0.1\n");
+    runs_with_a_state_beam(&sc);
 }

@@ -178,6 +178,28 @@ fn bad_scenarios_name_file_field_and_value() {
             "optimizer.state_beam_cell_scale = 0",
         ),
         (
+            good.replace(
+                "[optimizer]",
+                "[optimizer]\nstate_beam_cell_scales = [3.0, -1.0]",
+            ),
+            "optimizer.state_beam_cell_scales[1] = -1: expected a factor in (0, 1000]",
+        ),
+        (
+            good.replace(
+                "[optimizer]",
+                "[optimizer]\nstate_beam_cell_scales = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]",
+            ),
+            "optimizer.state_beam_cell_scales = 17 scales: expected at most 16 cell scales",
+        ),
+        (
+            good.replace("[optimizer]", "[optimizer]\nbasin_stall_fraction = 1.5"),
+            "optimizer.basin_stall_fraction = 1.5: expected a share in [0, 1] (0: off)",
+        ),
+        (
+            good.replace("[optimizer]", "[optimizer]\nstate_beam_turn_s = -60"),
+            "optimizer.state_beam_turn_s = -60: expected a horizon in [0, 1800] s (0: rank by the partial cost)",
+        ),
+        (
             good.replace("condition = \"moderate\"", "condition = \"storm\""),
             "no such condition",
         ),

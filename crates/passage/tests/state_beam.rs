@@ -62,18 +62,27 @@ fn state_features_are_the_ship_state_in_cell_units() {
 #[test]
 fn state_beam_is_exact_on_its_schedule_and_thread_independent() {
     let sc = small();
-    for case in &sc.cases {
-        let p = sc.passage(case);
+    for (case, turn) in sc.cases.iter().flat_map(|c| [(c, false), (c, true)]) {
+        let mut p = sc.passage(case);
+        if turn {
+            p.turn_model = Some(p.turn_model(case.rudder_max_deg, 120.0));
+        }
         let n = p.orders();
         let max = case.rudder_max_deg;
         let grid = Grid::new(&Bounds::uniform(n, -max, max).unwrap(), 5.0).unwrap();
         let pilot = p.pilot_start(5.0, max);
         let fp = p.cost(&pilot);
-        for ranking in [Ranking::Partial, Ranking::Incumbent] {
+        let rankings = if turn {
+            vec![(Ranking::Estimate, 0.0), (Ranking::Partial, 0.5)]
+        } else {
+            vec![(Ranking::Partial, 0.0), (Ranking::Incumbent, 0.0)]
+        };
+        for (ranking, estimate_share) in rankings {
             let sb = StateBeam {
                 max_evals: 400,
                 cell_scale: 5.0,
                 ranking,
+                estimate_share,
                 ..StateBeam::default()
             };
             let r1 = in_pool(1, || {
@@ -142,4 +151,78 @@ fn portfolio_with_a_state_beam_share_keeps_its_budget() {
     assert!(bad
         .minimize_sequential(|x: &[f64]| p.cost(x), &p, &starts, &b)
         .is_err());
+}
+
+/// The lane-aware cost-to-go (`TurnModel`): the ship's own hard-over yaw rate, nothing on the
+/// centre line of the straight lead-in, a parallel offset steered back (less than the
+/// straight-course estimate, which keeps the offset, and no faster than the yaw lag allows),
+/// and a ship heading off the lane charged more than one heading along it.
+#[test]
+fn turning_cost_to_go_follows_the_lane_at_the_ships_turn_rate() {
+    let sc = small();
+    let case = &sc.cases[0];
+    let mut p = sc.passage(case);
+    let m = p.turn_model(case.rudder_max_deg, 30.0);
+    // The largest yaw rate of a 600 s hard-over turn, recomputed from the integrator.
+    let mut s = p.init;
+    let mut peak = 0.0f64;
+    let orders = shipdyn::Orders {
+        rudder: case.rudder_max_deg.to_radians(),
+        n: p.n,
+    };
+    for _ in 0..300 {
+        s = shipdyn::integrate::step(p.ship, &p.env, &s, &orders, p.dt);
+        peak = peak.max(s.r.abs());
+    }
+    assert_eq!(m.max_rate, peak);
+    // A VLCC at 10 kn: a steady turn of a few ship lengths' radius, built up over about a
+    // minute (the rudder alone needs 15 s to go hard over).
+    let radius = p.init.u / m.max_rate;
+    assert!(radius > 320.0 && radius < 2000.0, "radius {radius} m");
+    assert!(m.lag_s > 15.0 && m.lag_s < 200.0, "{m:?}");
+    p.turn_model = Some(m);
+    // On the centre line, on course, in the 840 m straight lead-in (the aim point 640 m ahead
+    // stays on the first segment for 30 s): nothing to come.
+    let on = p.cost_to_go(&p.initial());
+    assert!(on.abs() < 1.0, "{on}");
+    // 20 m to starboard, parallel: the straight-course estimate keeps the offset (20 m × 30 s);
+    // the model turns back, but the yaw lag lets it close only a little of it in 30 s.
+    let d = 20.0;
+    let psi = p.init.psi;
+    let mut off = p.clone();
+    off.init.x -= d * psi.sin();
+    off.init.y += d * psi.cos();
+    off.cost_to_go_s = 30.0;
+    let straight = {
+        let mut q = off.clone();
+        q.turn_model = None;
+        q.cost_to_go(&q.initial())
+    };
+    assert!((straight - d * 30.0).abs() < 1e-6, "{straight}");
+    let turning = off.cost_to_go(&off.initial());
+    assert!(
+        turning < straight && turning > 0.9 * straight,
+        "{turning} vs {straight}"
+    );
+    // Over 150 s (still in the lead-in) it keeps closing the offset, slowly (the pursuit
+    // aims 640 m ahead and turns with a one-minute lag).
+    off.turn_model = Some(p.turn_model(case.rudder_max_deg, 150.0));
+    let long = off.cost_to_go(&off.initial());
+    assert!(long < 0.99 * d * 150.0 && long > 0.8 * d * 150.0, "{long}");
+    // Heading 10° off the lane (away from it) costs more than heading along it from the same
+    // offset.
+    let mut away = off.clone();
+    away.init.psi = psi + 10f64.to_radians();
+    let a = away.cost_to_go(&away.initial());
+    assert!(a > 1.2 * long, "{a} vs {long}");
+    // The state beam's `horizon` (in holds of 30 s) replaces either model's own.
+    let cp = away.initial();
+    assert_eq!(away.cost_to_go_over(&cp, 5.0).to_bits(), a.to_bits());
+    assert!(away.cost_to_go_over(&cp, 1.0) < a);
+    away.turn_model = None;
+    away.cost_to_go_s = 60.0;
+    assert_eq!(
+        away.cost_to_go_over(&cp, 2.0).to_bits(),
+        away.cost_to_go(&cp).to_bits()
+    );
 }

@@ -471,7 +471,31 @@ impl Scenario {
     fn check_files(
         &self,
     ) -> std::result::Result<(), std::result::Result<FieldError, front::Error>> {
-        front::ship::load_field(&self.ship, &self.scale, &self.base_dir, "ship", "scale")?;
+        let ship =
+            front::ship::load_field(&self.ship, &self.scale, &self.base_dir, "ship", "scale")?;
+        // Every route burns fuel (seed eqs. 5-9): a ship without an engine or K_Q is refused
+        // here, located at `ship`, before any case runs (it used to fail in the first voyage,
+        // without the file or line).
+        let fuel = ship.engine.is_some()
+            && ship
+                .propeller_model()
+                .torque_coefficient(0.5)
+                .is_some_and(f64::is_finite);
+        if !fuel {
+            return Err(Ok(FieldError::new(
+                "ship",
+                front::source::quoted(&self.ship),
+                format!(
+                    "needs an [engine] and a propeller with K_Q for fuel; this ship at scale {} has {}",
+                    self.scale,
+                    match (ship.engine.is_some(), ship.propeller_model().torque_coefficient(0.5).is_some()) {
+                        (false, false) => "neither",
+                        (false, true) => "no [engine]",
+                        _ => "no K_Q",
+                    }
+                ),
+            )));
+        }
         for (i, f) in self.weather.files.iter().enumerate() {
             if let Some(why) = front::source::file_problem(&self.base_dir.join(f)) {
                 return Err(Ok(FieldError::new(
@@ -994,6 +1018,29 @@ pub fn case_ends(s: &Scenario, direction: &str) -> (LatLon, LatLon) {
     }
 }
 
+/// The names of a case's ends for `direction` (`outbound`: from → to), as the case is named
+/// (`"{start}-{end} {departure}"`, and its output folder after it): the voyage's, so with a
+/// fixed leg the port end is the leg's first waypoint (the transpacific cases are
+/// `Yokohama pilot station-San Francisco ...`, not the ocean leg's `Nojima-zaki-...`).
+pub fn case_end_names<'a>(s: &'a Scenario, direction: &str) -> (&'a str, &'a str) {
+    let mut from = s.voyage.from.name.as_str();
+    let mut to = s.voyage.to.name.as_str();
+    if let Some(l) = &s.fixed_leg {
+        if let Some(first) = l.waypoints.first() {
+            match l.joins.as_str() {
+                "from" => from = first.name.as_str(),
+                "to" => to = first.name.as_str(),
+                _ => {}
+            }
+        }
+    }
+    if direction == "return" {
+        (to, from)
+    } else {
+        (from, to)
+    }
+}
+
 /// Sails one reported route of `case` again (its offsets, the case's departure and
 /// direction) at its propeller speed, with the fixed leg before or after it, recording a track
 /// point about every `record_every_s` seconds: the time history behind a recording, and the
@@ -1137,11 +1184,12 @@ pub fn run_scenario_observed(
     let run_case = |(i, (d, dir)): (usize, &(String, String))| -> Result<CaseReport> {
         let t0 = std::time::Instant::now();
         let departure = weather::time::parse_iso(d, "voyage.departures_utc")?;
-        let (a, b, an, bn) = if dir == "outbound" {
-            (from, to, &s.voyage.from.name, &s.voyage.to.name)
+        let (a, b) = if dir == "outbound" {
+            (from, to)
         } else {
-            (to, from, &s.voyage.to.name, &s.voyage.from.name)
+            (to, from)
         };
+        let (an, bn) = case_end_names(s, dir);
         let gc_len = waterway::ocean::Geodesic::new(a, b)
             .ok_or_else(|| {
                 Error::invalid("voyage", "from/to", "expected distinct, not antipodal ends")
@@ -1321,6 +1369,37 @@ mod tests {
         text[..text.find("\n[fixed_leg]").unwrap()].to_string()
     }
 
+    /// Cases (and their output folders) are named after the voyage's ends: with the fixed leg
+    /// the port (they were named after the ocean leg's end, `Nojima-zaki-San Francisco`).
+    #[test]
+    fn cases_are_named_after_the_voyages_ends() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+        let s = Scenario::from_toml(&scenario_text(), "transpacific.toml", &dir).unwrap();
+        assert_eq!(
+            case_end_names(&s, "outbound"),
+            ("Yokohama pilot station", "San Francisco")
+        );
+        assert_eq!(
+            case_end_names(&s, "return"),
+            ("San Francisco", "Yokohama pilot station")
+        );
+        // A leg joining the other end names that end's port.
+        let mut s2 = s.clone();
+        if let Some(l) = &mut s2.fixed_leg {
+            l.joins = "to".into();
+        }
+        assert_eq!(
+            case_end_names(&s2, "outbound"),
+            ("Nojima-zaki", "Yokohama pilot station")
+        );
+        // Without a fixed leg: the ocean leg's ends.
+        let s = Scenario::from_toml(&without_leg(&scenario_text()), "t.toml", &dir).unwrap();
+        assert_eq!(
+            case_end_names(&s, "outbound"),
+            ("Nojima-zaki", "San Francisco")
+        );
+    }
+
     #[test]
     fn the_transpacific_scenario_parses_and_bad_fields_are_named() {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
@@ -1340,6 +1419,16 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("voyage.dt_s"));
+        // A ship that cannot burn fuel is refused when the scenario is read, located at `ship`.
+        let bad = scenario_text().replace("ship = \"container300\"", "ship = \"kvlcc2\"");
+        let e = Scenario::from_toml(&bad, "t.toml", &dir)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "t.toml:9:8: invalid ship = \"kvlcc2\": needs an [engine] and a propeller with K_Q \
+             for fuel; this ship at scale full has neither"
+        );
         let bad = scenario_text().replace("[voyage]", "[voyage]\nbogus = 1");
         let e = Scenario::from_toml(&bad, "t.toml", &dir)
             .unwrap_err()

@@ -110,6 +110,13 @@ pub struct ShipFile {
 }
 
 /// Engine block: brake power = delivered power / η_t, fuel = brake power × SFOC.
+///
+/// *Decision* (scales): an engine is fitted to one ship. Its MCR does not Froude-scale in any
+/// meaningful way (a basin model has an electric motor, not a 1:λ diesel), and its SFOC is a
+/// diesel's. So in a file with several scales `[engine]` must say which one it belongs to
+/// (`scale = "full"`; a located error otherwise, as `[wind] for_lpp_m` is required), and at
+/// the other scales the ship has no engine: power and fuel are refused there as for a file
+/// without `[engine]`, while manoeuvres (which need no engine) still run.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EngineFile {
@@ -119,6 +126,9 @@ pub struct EngineFile {
     pub sfoc_g_kwh: f64,
     /// Maximum continuous rating \[kW\] (optional, for reporting the load).
     pub mcr_kw: Option<f64>,
+    /// The scale whose ship has this engine (required when the file has several scales;
+    /// default: the file's only scale).
+    pub scale: Option<String>,
 }
 
 /// Validated engine data (SI).
@@ -133,6 +143,30 @@ pub struct Engine {
 }
 
 impl EngineFile {
+    /// Whether the ship built at `scale` has this engine (see the type's doc), `scales` the
+    /// file's scale names.
+    fn fitted_at(&self, scale: &str, scales: &[&str]) -> Result<bool> {
+        match &self.scale {
+            Some(s) if scales.contains(&s.as_str()) => Ok(s == scale),
+            Some(s) => Err(Error::invalid(
+                "engine.scale",
+                format!("{s:?}"),
+                &format!("expected one of this ship's scales: {}", scales.join(", ")),
+            )),
+            None if scales.len() > 1 => Err(Error::invalid(
+                "engine.scale",
+                "missing",
+                &format!(
+                    "required: an engine (its MCR, SFOC and efficiency) is fitted to one ship and \
+                     this ship has {} (give the scale it belongs to, e.g. scale = \"full\"; the \
+                     other scales then have no engine)",
+                    scales.join(", ")
+                ),
+            )),
+            None => Ok(true),
+        }
+    }
+
     fn validate(&self) -> Result<Engine> {
         let e = self.transmission_efficiency;
         if !(e.is_finite() && e > 0.0 && e <= 1.0) {
@@ -596,6 +630,43 @@ impl ShipFile {
         self.scales.keys().map(|s| s.as_str()).collect()
     }
 
+    /// *Decision* (viscosity): `[hull] kinematic_viscosity_m2_s` is a property of the water, so
+    /// one value serves every scale that sails in the same water. A file whose scales are in
+    /// different water (the KVLCC2 ship in sea water, its basin model in fresh: the densities
+    /// on either side of the 1010 kg/m³ that picks the default) cannot take one value for
+    /// both: that is an error naming the field and the densities. Without the field the ITTC
+    /// 15 °C value is chosen per scale by its density
+    /// ([`crate::forces::empirical::holtrop::default_viscosity`]).
+    fn check_viscosity(&self) -> Result<()> {
+        let nu = match &self.hull {
+            HullFile::Empirical(h) | HullFile::Kijima(h) => h.kinematic_viscosity_m2_s,
+            HullFile::Mmg(_) => None,
+        };
+        let Some(nu) = nu else { return Ok(()) };
+        let rho: Vec<(&str, f64)> = self
+            .scales
+            .iter()
+            .map(|(k, p)| (k.as_str(), p.rho_kg_m3))
+            .collect();
+        let water = crate::forces::empirical::holtrop::default_viscosity;
+        if rho.iter().all(|(_, r)| water(*r) == water(rho[0].1)) {
+            return Ok(());
+        }
+        let waters: Vec<String> = rho
+            .iter()
+            .map(|(k, r)| format!("{k} {} kg/m^3", short_number(*r)))
+            .collect();
+        Err(Error::invalid(
+            "hull.kinematic_viscosity_m2_s",
+            short_number(nu),
+            &format!(
+                "one viscosity for every scale, and the scales are in different water ({}): \
+                 leave it out (the ITTC 15 C value is then chosen per scale by its density)",
+                waters.join(", ")
+            ),
+        ))
+    }
+
     /// Builds the simulation model at the named scale.
     pub fn build(&self, scale: &str) -> Result<Ship> {
         let pf = self.scales.get(scale).ok_or_else(|| {
@@ -653,16 +724,29 @@ impl ShipFile {
                 Rudder::Empirical(EmpiricalRudder::new(rf, &p, geometry)?)
             }
         };
+        let scales = self.scale_names();
+        // Validated at every scale (a bad value is an error whichever scale is built), fitted
+        // only at its own.
         let engine = match &self.engine {
-            Some(e) => Some(e.validate()?),
+            Some(e) => {
+                let engine = e.validate()?;
+                e.fitted_at(scale, &scales)?.then_some(engine)
+            }
             None => None,
         };
-        let scales = self.scale_names();
+        self.check_viscosity()?;
         let wind = match &self.wind {
             Some(w) => Some(w.validate(&p, &scales)?),
             None => None,
         };
-        let waves = WaveParams::new(self.waves.as_ref(), &p, &scales)?;
+        // One waterline per ship: without `[waves] lwl_m` the wave forces take the hull's own
+        // (an empirical or Kijima hull's `lwl_over_lpp`), so the two blocks cannot disagree.
+        let hull_lwl = match &hull {
+            Hull::Empirical(h) => Some(h.form.lwl),
+            Hull::Kijima(h) => Some(h.base.form.lwl),
+            Hull::Mmg(_) => None,
+        };
+        let waves = WaveParams::new(self.waves.as_ref(), &p, hull_lwl, &scales)?;
         Ok(Ship {
             name: self.name.clone(),
             scale: scale.to_string(),

@@ -514,7 +514,8 @@ fn waves_block_errors_name_the_field() {
     )
     .unwrap();
     close(s.waves.lwl, 325.5, "L_WL from the model's length");
-    // One scale: lwl_m needs no for_lpp_m; without lwl_m the default is 1.017 Lpp per scale.
+    // One scale: lwl_m needs no for_lpp_m; without lwl_m the default of an MMG hull (no
+    // waterline in its data) is 1.017 Lpp per scale.
     let one = include_str!("../../../ships/container300.toml")
         .replace("[wind]", "[waves]\nlwl_m = 300.0\n\n[wind]");
     let s = shipdyn::ShipFile::from_toml(&one, "one")
@@ -541,6 +542,41 @@ fn waves_block_errors_name_the_field() {
 /// the published set (k = 0.2931, −0.2753, −0.1385; t_P 0.220; w_P0 0.40; R'_0 0.022) it gives
 /// 105.01 rpm at 15.5 kn full scale and 11.85 rps for the 7 m model at 1.179 m/s — the value
 /// the reference file quotes. The program solves the balance numerically.
+/// One waterline per ship file: without `[waves] lwl_m` the wave forces take the hull's own
+/// L_WL (`[hull] lwl_over_lpp` × Lpp of an empirical or Kijima hull), at every scale. The
+/// empirical KVLCC2 files give 1.01719 (325.5 m); their waves used 1.017 Lpp (325.44 m) before.
+#[test]
+fn waves_default_to_the_hulls_waterline() {
+    for (name, ratio) in [
+        ("kvlcc2-empirical", 1.01719),
+        ("kvlcc2-kijima", 1.01719),
+        ("container300", 1.0),
+        ("container300-kijima", 1.0),
+    ] {
+        let f = shipdyn::ShipFile::built_in(name).unwrap();
+        for scale in f.scale_names() {
+            let s = f.build(scale).unwrap();
+            let lpp = s.particulars.lpp;
+            assert_eq!(s.waves.lwl, ratio * lpp, "{name} {scale}: waves L_WL");
+            let hull = match &s.hull {
+                shipdyn::ship::Hull::Empirical(h) => h.form.lwl,
+                shipdyn::ship::Hull::Kijima(h) => h.base.form.lwl,
+                shipdyn::ship::Hull::Mmg(_) => panic!("{name}: an MMG hull"),
+            };
+            assert_eq!(s.waves.lwl, hull, "{name} {scale}: waves and hull L_WL");
+        }
+    }
+    // Full scale of the KVLCC2 files: 320 × 1.01719 = 325.5008 m, the 325.5 m of seed 000
+    // Table 1 to the five decimals of the ratio (1.017 Lpp was 325.44 m).
+    let s = shipdyn::ShipFile::built_in("kvlcc2-empirical")
+        .unwrap()
+        .build("full")
+        .unwrap();
+    assert!((s.waves.lwl - 325.5).abs() < 1e-3, "{}", s.waves.lwl);
+    // An MMG hull has no waterline in its data: 1.017 Lpp (tested above at model scale).
+    assert_eq!(shipdyn::forces::waves::DEFAULT_LWL_OVER_LPP, 1.017);
+}
+
 #[test]
 fn self_propulsion_point_is_the_closed_form_root() {
     let closed = |l: f64, d: f64, dp: f64, u: f64| {
@@ -584,7 +620,8 @@ fn kvlcc2_with_engine() -> Ship {
         )
         .replace(
             "[rudder]\nmodel = \"mmg\"",
-            "[engine]\ntransmission_efficiency = 0.98\nsfoc_g_kwh = 170.0\nmcr_kw = 27000.0\n\n[rudder]\nmodel = \"mmg\"",
+            // The file has two scales: the engine is the full-scale ship's.
+            "[engine]\ntransmission_efficiency = 0.98\nsfoc_g_kwh = 170.0\nmcr_kw = 27000.0\nscale = \"full\"\n\n[rudder]\nmodel = \"mmg\"",
         );
     let s = shipdyn::ShipFile::from_toml(&text, "kvlcc2 + engine")
         .unwrap()
@@ -592,6 +629,103 @@ fn kvlcc2_with_engine() -> Ship {
         .unwrap();
     assert!(s.engine.is_some());
     s
+}
+
+/// An engine is fitted to one ship: in a file with several scales `[engine]` names its scale
+/// (a missing or unknown one is an error naming `engine.scale`); the other scales have no
+/// engine (no power or fuel there), and their manoeuvres still build. One scale needs no name.
+#[test]
+fn engine_belongs_to_one_scale() {
+    let engine = "[engine]\ntransmission_efficiency = 0.98\nsfoc_g_kwh = 170.0\nmcr_kw = 27000.0\n";
+    let with = |extra: &str| {
+        include_str!("../../../ships/kvlcc2.toml").replace(
+            "[rudder]\nmodel = \"mmg\"",
+            &format!("{engine}{extra}\n[rudder]\nmodel = \"mmg\""),
+        )
+    };
+    let build = |text: &str, scale: &str| {
+        shipdyn::ShipFile::from_toml(text, "t")
+            .unwrap()
+            .build(scale)
+            .map_err(|e| e.to_string())
+    };
+    for scale in ["full", "model"] {
+        let e = build(&with(""), scale).unwrap_err();
+        assert!(
+            e.starts_with("invalid engine.scale = missing: required: an engine (its MCR, SFOC and efficiency) is fitted to one ship and this ship has full, model"),
+            "{e}"
+        );
+    }
+    let e = build(&with("scale = \"ful\"\n"), "full").unwrap_err();
+    assert_eq!(
+        e,
+        "invalid engine.scale = \"ful\": expected one of this ship's scales: full, model"
+    );
+    let text = with("scale = \"full\"\n");
+    let full = build(&text, "full").unwrap();
+    assert_eq!(full.engine.unwrap().mcr, 27e6);
+    let model = build(&text, "model").unwrap();
+    assert!(model.engine.is_none(), "the model has no engine");
+    assert!(shipdyn::propulsion::power(
+        &model,
+        &shipdyn::environment::Conditions::default(),
+        &shipdyn::ShipState::straight(1.179, 0.0, 10.0)
+    )
+    .is_none());
+    // A bad engine value is refused at every scale, its own or not.
+    let bad = text.replace("mcr_kw = 27000.0", "mcr_kw = -1.0");
+    for scale in ["full", "model"] {
+        assert!(build(&bad, scale)
+            .unwrap_err()
+            .starts_with("invalid engine.mcr_kw = -1"));
+    }
+    // One scale: no name needed (container300), and a name must be that scale.
+    let c = include_str!("../../../ships/container300.toml");
+    assert!(build(c, "full").unwrap().engine.is_some());
+    let named = c.replace("mcr_kw = 68640.0", "scale = \"full\"\nmcr_kw = 68640.0");
+    assert!(build(&named, "full").unwrap().engine.is_some());
+}
+
+/// Viscosity is a property of the water: one `[hull] kinematic_viscosity_m2_s` is used at
+/// every scale, so a file whose scales are in different water (KVLCC2 in sea water, its
+/// basin model in fresh) refuses it; scales in the same water take it.
+#[test]
+fn one_viscosity_needs_one_water() {
+    let text = include_str!("../../../ships/kvlcc2-empirical.toml").replace(
+        "lwl_over_lpp = 1.01719",
+        "lwl_over_lpp = 1.01719\nkinematic_viscosity_m2_s = 1.05e-6",
+    );
+    let f = shipdyn::ShipFile::from_toml(&text, "t").unwrap();
+    for scale in ["full", "model"] {
+        assert_eq!(
+            f.build(scale).unwrap_err().to_string(),
+            "invalid hull.kinematic_viscosity_m2_s = 1.05e-6: one viscosity for every scale, and \
+             the scales are in different water (full 1025 kg/m^3, model 1000 kg/m^3): leave it out \
+             (the ITTC 15 C value is then chosen per scale by its density)"
+        );
+    }
+    // The model in sea water too: one water, the value is used at both scales.
+    let same = text.replace(
+        "rho_kg_m3 = 1000.0          # fresh water in the basin",
+        "rho_kg_m3 = 1026.0",
+    );
+    let f = shipdyn::ShipFile::from_toml(&same, "t").unwrap();
+    for scale in ["full", "model"] {
+        let s = f.build(scale).unwrap();
+        let shipdyn::ship::Hull::Empirical(h) = &s.hull else {
+            panic!("empirical hull")
+        };
+        assert_eq!(h.form.nu, 1.05e-6, "{scale}");
+    }
+    // Without the field each scale takes its own water's value.
+    let f = shipdyn::ShipFile::built_in("kvlcc2-empirical").unwrap();
+    for (scale, nu) in [("full", 1.1892e-6), ("model", 1.1386e-6)] {
+        let s = f.build(scale).unwrap();
+        let shipdyn::ship::Hull::Empirical(h) = &s.hull else {
+            panic!("empirical hull")
+        };
+        assert_eq!(h.form.nu, nu, "{scale}");
+    }
 }
 
 #[test]

@@ -95,15 +95,20 @@ class Passage:
     def hold_s(self) -> float:
         """Each order is held this long [s]."""
     def cost(self, x: ArrayLike) -> float:
-        """Cost [m s] of the rudder orders ``x`` [deg], each within ``rudder_max_deg`` (an
-        order beyond the case's bound raises InputError naming its index)."""
+        """Cost [m s] of the rudder orders ``x`` [deg], one per hold, each finite and within
+        ``rudder_max_deg``; else InputError in the words of ``shiproute evaluate --schedule``
+        (``invalid x[4] = 20.5: expected a finite order within ±20 deg, the rudder bound of
+        case N-ideal-20``; a NaN or infinite order is named the same way). Clip a search to
+        the bound, e.g. scipy's ``bounds=[(-m, m)] * orders``."""
     def cost_batch(self, x: ArrayLike, threads: Optional[int] = None) -> npt.NDArray[np.float64]:
         """Costs [m s] of the schedules along the last axis of ``x`` [deg], shape
         (..., orders), any real dtype (converted to float64), every order within
-        ``rudder_max_deg``; the result has the leading shape (0-d for one schedule). In
-        parallel without the GIL; the values do not depend on ``threads``."""
+        ``rudder_max_deg`` (checked as ``cost`` checks, the order named ``X[i, j, k]``);
+        the result has the leading shape (0-d for one schedule). In parallel without the
+        GIL; the values do not depend on ``threads``."""
     def simulate(self, x: ArrayLike) -> Dict[str, Any]:
-        """The ``shiproute evaluate --json`` row of ``x`` [deg] plus "trajectory"."""
+        """The ``shiproute evaluate --json`` row of ``x`` [deg] (checked as ``cost``
+        checks) plus "trajectory"."""
     def pilot_start(self) -> npt.NDArray[np.float64]:
         """The look-ahead helmsman's schedule [deg]."""
 
@@ -130,8 +135,8 @@ class EnvelopeSweep:
     @property
     def grid_points(self) -> int:
         """Points a dense grid needs (lines x grid winds)."""
-    def run_task(self, k: int, threads: int = 1) -> Dict[str, Any]:
-        """Task ``k`` (0 <= k < tasks) on ``threads`` workers without the GIL:
+    def run_task(self, k: int, threads: Optional[int] = None) -> Dict[str, Any]:
+        """Task ``k`` (0 <= k < tasks) on ``threads`` workers (default 1) without the GIL:
         ``{"task", "lines", "points"}``."""
     def gather(
         self,

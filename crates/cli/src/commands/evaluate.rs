@@ -73,6 +73,10 @@ pub fn run(a: EvaluateArgs) -> Result<(), Failure> {
             names.join(", ")
         )));
     };
+    // The schedule is an argument, not part of the file: its problems name `--schedule`, in
+    // the words Python's `Passage.cost` and `simulate` use (`front::scenario::rudder_orders`).
+    sc.check_schedule(case, &schedule, "--schedule")
+        .map_err(|e| Failure::Input(anyhow::anyhow!("{e}")))?;
     let run = sc.evaluate(case, &schedule)?;
     let r = &run.result;
     if a.json {

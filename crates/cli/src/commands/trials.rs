@@ -61,8 +61,8 @@ pub struct TrialsArgs {
     /// GNSS antenna to starboard of the centre line [m], -100 to 100.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub antenna_starboard_m: f64,
-    /// Noise seed (the same seed gives the same files).
-    #[arg(long, default_value_t = 2026)]
+    /// Noise seed (the same seed gives the same files), a whole number 0 to 2^64 - 1.
+    #[arg(long, default_value_t = 2026, allow_hyphen_values = true, value_parser = parse_seed)]
     pub seed: u64,
     /// Output folder for the CSV files.
     #[arg(long)]
@@ -70,6 +70,15 @@ pub struct TrialsArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `--seed`: read here rather than by clap's integer parser, so that `-1` reaches this check as
+/// the flag's value (it was taken for an unknown flag, "unexpected argument '-1' found") and
+/// every refusal names the range.
+fn parse_seed(text: &str) -> Result<u64, String> {
+    text.trim()
+        .parse::<u64>()
+        .map_err(|_| format!("expected a whole number, 0 <= seed <= {}", u64::MAX))
 }
 
 /// One written trial.

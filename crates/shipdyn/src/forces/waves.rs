@@ -35,8 +35,8 @@ use crate::units::G;
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WavesFile {
-    /// Waterline length \[m\] at the ship of length `for_lpp_m` (default 1.017 Lpp of the scale
-    /// being built).
+    /// Waterline length \[m\] at the ship of length `for_lpp_m` (default: the hull's waterline,
+    /// see [`WaveParams`]'s constructor).
     pub lwl_m: Option<f64>,
     /// Lpp of the ship `lwl_m` belongs to \[m\]: at a scale of another Lpp, L_WL scales with
     /// Lpp/this (as `[wind] for_lpp_m`). Required with `lwl_m` when the file has several
@@ -79,14 +79,28 @@ pub struct WaveParams {
     pub surge: WaveSurge,
 }
 
+/// Default L_WL/L_pp of a hull whose data give no waterline (the MMG set): KVLCC2's
+/// 325.5 m / 320 m = 1.01719 (seed 000 Table 1), rounded.
+pub const DEFAULT_LWL_OVER_LPP: f64 = 1.017;
+
 impl WaveParams {
+    /// Binds `[waves]` to the particulars of the scale being built. `hull_lwl` is the hull's
+    /// own waterline \[m\] where its data give one (an empirical or Kijima hull:
+    /// `[hull] lwl_over_lpp` × Lpp, itself 1 × Lpp by default).
+    ///
+    /// *Decision* (L_WL default): without `lwl_m`, L_WL is the hull's waterline, so that one
+    /// ship file has one waterline: the empirical KVLCC2 files give `lwl_over_lpp = 1.01719`
+    /// (325.5 m) and their wave forces used 1.017 Lpp (325.44 m); container300's hull takes
+    /// L_WL = Lpp (its assumed default) and its waves used 1.017 Lpp. Only a hull without a
+    /// waterline in its data (MMG) falls back to [`DEFAULT_LWL_OVER_LPP`] × Lpp.
     pub(crate) fn new(
         file: Option<&WavesFile>,
         p: &Particulars,
+        hull_lwl: Option<f64>,
         scales: &[&str],
     ) -> Result<WaveParams> {
         let lwl = match file.and_then(|f| f.lwl_m.map(|l| (l, f.for_lpp_m))) {
-            None => 1.017 * p.lpp,
+            None => hull_lwl.unwrap_or(DEFAULT_LWL_OVER_LPP * p.lpp),
             Some((l, for_lpp)) => {
                 let lambda = crate::ship::length_ratio("waves", for_lpp, p.lpp, scales)?;
                 // L_WL/L_pp of real hulls is about 0.97 to 1.05 (a bulb or a raked stem reaches

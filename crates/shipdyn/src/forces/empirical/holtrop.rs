@@ -32,8 +32,20 @@ pub struct EmpiricalHullFile {
     pub stern_coefficient: f64,
     /// Kinematic viscosity \[m²/s\] (default ITTC 7.5-02-01-03 at 15 °C: 1.1892e-6 for sea
     /// water, 1.1386e-6 for fresh water, chosen by the scale's density, fresh below
-    /// 1010 kg/m³).
+    /// 1010 kg/m³). A value given here is the water's, used at every scale: a file whose scales
+    /// are in different water (sea and fresh) refuses it (`ShipFile::build`).
     pub kinematic_viscosity_m2_s: Option<f64>,
+}
+
+/// The kinematic viscosity \[m²/s\] of water of density `rho` \[kg/m³\] when a file gives none:
+/// ITTC 7.5-02-01-03 at 15 °C, 1.1386e-6 for fresh water (below 1010 kg/m³), else 1.1892e-6
+/// for sea water.
+pub fn default_viscosity(rho: f64) -> f64 {
+    if rho < 1010.0 {
+        1.1386e-6
+    } else {
+        1.1892e-6
+    }
 }
 
 /// Waterline length \[m\] below which a hull is taken as a towing-tank model (no correlation
@@ -117,8 +129,7 @@ impl HullForm {
                 1e-4,
                 "expected a kinematic viscosity in m^2/s",
             )?,
-            None if p.rho < 1010.0 => 1.1386e-6,
-            None => 1.1892e-6,
+            None => default_viscosity(p.rho),
         };
         let (b, t) = (p.beam, p.draft);
         let cb = p.displacement / (lwl * b * t);
