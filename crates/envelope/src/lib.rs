@@ -557,6 +557,7 @@ impl Envelope {
         opt.state_beam_cell_scales = shares.state_beam_cell_scales;
         opt.basin_stall_fraction = shares.basin_stall_fraction;
         opt.state_beam_turn_s = shares.state_beam_turn_s;
+        opt.state_beam_turns_s = shares.state_beam_turns_s;
         if let Some(m) = raw.max_evals {
             if m == 0 {
                 return Err(bad("max_evals", &0, "expected at least 1 evaluation"));

@@ -10,7 +10,7 @@ use crate::cmaes::CmaEs;
 use crate::eval::{Evaluator, Exhausted};
 use crate::grid::Grid;
 use crate::rng::Rng;
-use crate::state_beam::StateBeam;
+use crate::state_beam::{Ranking, StateBeam};
 use crate::{Bounds, Error, HookeJeeves};
 
 /// Steps of the polish neighbourhood, in lattice spacings.
@@ -1055,6 +1055,15 @@ pub struct Portfolio {
     /// ends in depends on its cell grid, so several grids are several draws. Empty (default):
     /// one state beam at `state_beam.cell_scale`.
     pub state_beam_scales: Vec<f64>,
+    /// The rankings of the ensemble's members, one per entry of
+    /// [`state_beam_scales`](Self::state_beam_scales): `h > 0` ranks that member by
+    /// [`Ranking::Estimate`](crate::Ranking::Estimate) over `h` stages
+    /// ([`StateBeam::horizon`]), `0` by [`Ranking::Partial`](crate::Ranking::Partial). How far
+    /// ahead a ranking should look depends on the problem and on the cell grid (a fine grid
+    /// keeps more states apart, so a longer look-ahead can choose among them), so several
+    /// (scale, horizon) pairs are several draws. Empty (default): every member ranks as
+    /// `state_beam`.
+    pub state_beam_horizons: Vec<f64>,
     /// Evaluations held back for the final polish, in polish neighbourhoods (at most a third
     /// of the budget). Default `1.1`.
     pub polish_reserve: f64,
@@ -1093,6 +1102,7 @@ impl Default for Portfolio {
             state_beam_fraction: 0.0,
             state_beam: StateBeam::default(),
             state_beam_scales: Vec::new(),
+            state_beam_horizons: Vec::new(),
             polish_reserve: 1.1,
             ils: IlsSettings::default(),
             elite_size: 0,
@@ -1181,6 +1191,29 @@ impl Portfolio {
                 "every cell scale must be finite and > 0",
             ));
         }
+        if !self.state_beam_horizons.is_empty()
+            && self.state_beam_horizons.len() != self.state_beam_scales.len()
+        {
+            return Err(Error::invalid(
+                "state_beam_horizons",
+                format!("{} horizons", self.state_beam_horizons.len()),
+                format!(
+                    "needs one per cell scale of state_beam_scales ({})",
+                    self.state_beam_scales.len()
+                ),
+            ));
+        }
+        if let Some(h) = self
+            .state_beam_horizons
+            .iter()
+            .find(|h| !(h.is_finite() && **h >= 0.0))
+        {
+            return Err(Error::invalid(
+                "state_beam_horizons",
+                h,
+                "every horizon must be finite and >= 0 (0: the partial cost)",
+            ));
+        }
         let beams = |grid: &Grid, budget: usize, xs: &[Vec<f64>]| -> Vec<RunOut> {
             let np = problem.policies();
             let share = budget / np.max(1);
@@ -1234,12 +1267,19 @@ impl Portfolio {
             };
             let per = sb / scales.len();
             for (k, &scale) in scales.iter().enumerate() {
-                let run = StateBeam {
+                let mut run = StateBeam {
                     max_evals: per.max(1),
                     cell_scale: scale,
                     parallel: self.parallel,
                     ..self.state_beam.clone()
                 };
+                if let Some(&h) = self.state_beam_horizons.get(k) {
+                    (run.ranking, run.horizon) = if h > 0.0 {
+                        (Ranking::Estimate, Some(h))
+                    } else {
+                        (Ranking::Partial, None)
+                    };
+                }
                 if let Ok(r) = run.minimize(problem, grid, &from) {
                     let idx = grid.nearest(&r.x);
                     out.push(RunOut {

@@ -25,6 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         state_beam_fraction: sc.raw.optimizer.state_beam_fraction,
         state_beam: sc.state_beam(),
         state_beam_scales: sc.raw.optimizer.state_beam_cell_scales.clone(),
+        state_beam_horizons: sc.state_beam_horizons(),
         basin_stall: sc.raw.optimizer.basin_stall_fraction,
         ..Portfolio::default()
     };
@@ -99,6 +100,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             // Nested bounds as in the matrix: a case starts from the best schedule (same
             // seed) of the cases nested below it, which run first when named in `cases=`.
+            // The horizons [s] of the ensemble's members (one per `sb_scales=` entry; 0: the
+            // partial cost), as `optimizer.state_beam_turns_s`.
+            "sb_turns" => {
+                let hold = sc.raw.control.hold_s;
+                pf.state_beam_horizons = v
+                    .split(',')
+                    .map(|x| x.parse::<f64>().map(|t| t / hold))
+                    .collect::<Result<_, _>>()?
+            }
             "nested" => nested = v == "1",
             "sb_rank" => {
                 pf.state_beam.ranking = match v {

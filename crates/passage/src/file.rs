@@ -190,6 +190,13 @@ pub struct OptimizerSection {
     /// the costliest so far. 0 (default): the partial cost.
     #[serde(default)]
     pub state_beam_turn_s: f64,
+    /// Portfolio: the lane-aware horizon \[s\] of each member of the DP ensemble, one per
+    /// entry of `state_beam_cell_scales` (each in `[0, 1800]`; 0 ranks that member by the
+    /// partial cost): a fine cell grid keeps more states apart, and a longer look-ahead can
+    /// choose among them, so (cell scale, horizon) pairs are several draws. Empty (default):
+    /// every member ranks by `state_beam_turn_s`.
+    #[serde(default)]
+    pub state_beam_turns_s: Vec<f64>,
 }
 
 /// One entry of `optimizer.starts` (the kit's start points).
@@ -213,6 +220,7 @@ impl Default for OptimizerSection {
             state_beam_cell_scales: Vec::new(),
             basin_stall_fraction: 0.0,
             state_beam_turn_s: 0.0,
+            state_beam_turns_s: Vec::new(),
         }
     }
 }

@@ -480,6 +480,28 @@ impl Scenario {
                 "expected a horizon in [0, 1800] s (0: rank by the partial cost)",
             ));
         }
+        let (turns, scales) = (&o.state_beam_turns_s, &o.state_beam_cell_scales);
+        if !turns.is_empty() && turns.len() != scales.len() {
+            return Err(bad(
+                "optimizer.state_beam_turns_s",
+                &format!("{} horizons", turns.len()),
+                &format!(
+                    "expected one horizon per entry of optimizer.state_beam_cell_scales ({})",
+                    scales.len()
+                ),
+            ));
+        }
+        if let Some((i, v)) = turns
+            .iter()
+            .enumerate()
+            .find(|(_, v)| !(0.0..=1800.0).contains(*v))
+        {
+            return Err(bad(
+                &format!("optimizer.state_beam_turns_s[{i}]"),
+                v,
+                "expected a horizon in [0, 1800] s (0: rank by the partial cost)",
+            ));
+        }
         let hj = raw.optimizer.hj_initial_step_deg / raw.control.lattice_deg;
         if !(hj >= 1.0 && (hj - hj.round()).abs() < 1e-9) {
             return Err(bad(
@@ -539,11 +561,18 @@ impl Scenario {
     }
 
     /// The case's objective as the searches see it: [`Scenario::passage`] with the lane-aware
-    /// cost-to-go of `optimizer.state_beam_turn_s` when that is set (read only by the state
-    /// beam's Estimate ranking, [`Scenario::state_beam`]; the cost is the same bit for bit).
+    /// cost-to-go of `optimizer.state_beam_turn_s` when that is set, or of the longest of
+    /// `optimizer.state_beam_turns_s` (each member of the DP ensemble passes its own
+    /// horizon, [`Scenario::state_beam_horizons`]); read only by the state beam's Estimate
+    /// ranking, [`Scenario::state_beam`]: the cost is the same bit for bit.
     pub fn search_passage(&self, case: &CaseDef) -> Passage<'_> {
         let mut p = self.passage(case);
-        let turn_s = self.raw.optimizer.state_beam_turn_s;
+        let o = &self.raw.optimizer;
+        let turn_s = if o.state_beam_turn_s > 0.0 {
+            o.state_beam_turn_s
+        } else {
+            o.state_beam_turns_s.iter().copied().fold(0.0, f64::max)
+        };
         if turn_s > 0.0 {
             p.turn_model = Some(p.turn_model(case.rudder_max_deg, turn_s));
         }
@@ -564,6 +593,14 @@ impl Scenario {
             },
             ..optim::StateBeam::default()
         }
+    }
+
+    /// The horizons of the DP ensemble's members in holds (`optimizer.state_beam_turns_s` over
+    /// `control.hold_s`; 0: the partial cost), for [`optim::Portfolio::state_beam_horizons`].
+    pub fn state_beam_horizons(&self) -> Vec<f64> {
+        let hold = self.raw.control.hold_s;
+        let o = &self.raw.optimizer;
+        o.state_beam_turns_s.iter().map(|t| t / hold).collect()
     }
 
     /// The objective of one case.
@@ -962,6 +999,7 @@ impl Scenario {
                     state_beam_fraction: o.state_beam_fraction,
                     state_beam: self.state_beam(),
                     state_beam_scales: o.state_beam_cell_scales.clone(),
+                    state_beam_horizons: self.state_beam_horizons(),
                     basin_stall: o.basin_stall_fraction,
                     ..optim::Portfolio::default()
                 };

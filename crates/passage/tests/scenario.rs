@@ -196,6 +196,20 @@ fn bad_scenarios_name_file_field_and_value() {
             "optimizer.basin_stall_fraction = 1.5: expected a share in [0, 1] (0: off)",
         ),
         (
+            good.replace(
+                "[optimizer]",
+                "[optimizer]\nstate_beam_cell_scales = [5.0, 1.0]\nstate_beam_turns_s = [60.0]",
+            ),
+            "optimizer.state_beam_turns_s = 1 horizons: expected one horizon per entry of optimizer.state_beam_cell_scales (2)",
+        ),
+        (
+            good.replace(
+                "[optimizer]",
+                "[optimizer]\nstate_beam_cell_scales = [5.0, 1.0]\nstate_beam_turns_s = [60.0, nan]",
+            ),
+            "optimizer.state_beam_turns_s[1] = NaN: expected a horizon in [0, 1800] s (0: rank by the partial cost)",
+        ),
+        (
             good.replace("[optimizer]", "[optimizer]\nstate_beam_turn_s = -60"),
             "optimizer.state_beam_turn_s = -60: expected a horizon in [0, 1800] s (0: rank by the partial cost)",
         ),
