@@ -158,14 +158,17 @@ pub fn in_range(field: &str, v: f64, lo: f64, hi: f64, unit: &str) -> Result<f64
 pub const MAX_NAME_CHARS: usize = 100;
 
 /// A name that becomes part of an output file name: 1 to [`MAX_NAME_CHARS`] characters, not
-/// starting with `.` (no hidden files, no `..`), and not only characters that the file stem
-/// replaces (`/`, `:`...).
+/// starting with `.` (no hidden files, no `..`), without control characters (a newline or a
+/// NUL in a name broke the one-line tables, CSV rows and messages that print it), and not only
+/// characters that the file stem replaces (`/`, `:`...).
 pub fn safe_name(field: &str, name: &str) -> Result<(), FieldError> {
     let n = name.chars().count();
     let reason = if n == 0 || name.trim().is_empty() {
         Some("expected a non-empty name")
     } else if n > MAX_NAME_CHARS {
         Some("expected at most 100 characters")
+    } else if name.chars().any(char::is_control) {
+        Some("a name may not hold control characters (newline, tab, NUL...)")
     } else if name.starts_with('.') {
         Some("a name may not start with '.' (it names output files)")
     } else if !name.chars().any(|c| c.is_ascii_alphanumeric()) {

@@ -205,12 +205,65 @@ impl Source {
                 what.push_str(": ");
             }
         }
+        let mut range = "";
+        if what.is_empty() && msg.starts_with("number too ") {
+            // An integer beyond TOML's i64 is a syntax error of the whole document, so the
+            // document gives no key path: take the key from the line (`max_evals =
+            // 18446744073709551615` used to say only "number too large to fit in target type").
+            if let Some((key, value)) = start.and_then(|off| key_on_line(&self.text, off)) {
+                what = format!("{key} = {}: ", shorten(value));
+                range = " (a TOML integer lies within -9223372036854775808..=9223372036854775807)";
+            }
+        }
         Error::input(format!(
-            "{}: {what}{msg}{}",
+            "{}: {what}{msg}{range}{}",
             self.at(start),
             suggestion(&msg)
         ))
     }
+}
+
+/// The dotted key and the value text of a `key = value` line holding byte `offset` of `text`,
+/// found from the text alone (for a document that does not parse): the key of the line after
+/// the last table header above it (`[a.b]`, or `[[x]]` counted as `x[i]`). `None` where the
+/// line is not a plain `key = value` line.
+fn key_on_line(text: &str, offset: usize) -> Option<(String, &str)> {
+    let offset = offset.min(text.len());
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    let line = &text[line_start..line_end];
+    let (key, rest) = line.split_once('=')?;
+    let key = key.trim();
+    let plain = |k: &str| {
+        !k.is_empty()
+            && k.chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
+    };
+    if !plain(key) {
+        return None;
+    }
+    let value = rest.split('#').next().unwrap_or("").trim();
+    let mut table = String::new();
+    let mut arrays: std::collections::HashMap<&str, usize> = std::collections::HashMap::new();
+    for l in text[..line_start].lines().map(str::trim) {
+        if let Some(name) = l.strip_prefix("[[").and_then(|r| r.split("]]").next()) {
+            let name = name.trim();
+            let i = arrays.entry(name).or_insert(0);
+            table = format!("{name}[{i}]");
+            *i += 1;
+        } else if let Some(name) = l.strip_prefix('[').and_then(|r| r.split(']').next()) {
+            table = name.trim().to_string();
+        }
+    }
+    if !plain(table.replace(['[', ']'], "").as_str()) && !table.is_empty() {
+        return None;
+    }
+    let path = if table.is_empty() {
+        key.to_string()
+    } else {
+        format!("{table}.{key}")
+    };
+    Some((path, value))
 }
 
 /// A number as a short string: `1e308` rather than 309 digits, `inf`, `NaN`.
