@@ -57,14 +57,7 @@ impl Passage {
         base_dir: Option<PathBuf>,
     ) -> PyResult<Self> {
         let sc = crate::optim::load(&crate::optim::source(scenario, base_dir)?)?.scenario;
-        let Some(idx) = sc.cases.iter().position(|c| c.name == case) else {
-            let names: Vec<&str> = sc.cases.iter().map(|c| c.name.as_str()).collect();
-            return Err(input_error(format!(
-                "{}: invalid case = {case:?}: expected one of {}",
-                sc.file,
-                names.join(", ")
-            )));
-        };
+        let idx = sc.case_index(case, "case").map_err(input_error)?;
         let orders = py.detach(|| sc.passage(&sc.cases[idx]).orders());
         Ok(Passage {
             sc: Arc::new(sc),

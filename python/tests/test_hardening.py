@@ -197,3 +197,17 @@ def test_a_route_ship_without_an_engine_is_located():
         match=r'^<dict>: invalid ship = "kvlcc2": needs an \[engine\] and a propeller with K_Q for fuel; this ship at scale full has neither$',
     ):
         shiproute.route(d, base_dir=REPO / "tests" / "data", quick=True)
+
+
+def test_an_unknown_case_gets_the_cli_message_and_its_hint(cli):
+    # One lookup for both doors (passage::Scenario::case_index): the CLI's `--case` message
+    # with the argument named `case`. Python's message used to lack the "did you mean".
+    path = str(DATA / "bosporus_small.toml")
+    p = shiproute.Passage(path, case="N-ideal-20")
+    zeros = ",".join(["0"] * p.orders)
+    code, message = cli.fail("evaluate", path, "--case", "N-ideal-2", "--schedule", zeros)
+    assert code == 2, message
+    assert 'invalid --case = "N-ideal-2" (did you mean "N-ideal-20"?): expected one of ' in message
+    with pytest.raises(shiproute.InputError) as info:
+        shiproute.Passage(path, case="N-ideal-2")
+    assert str(info.value) == message.replace("invalid --case = ", "invalid case = ")

@@ -335,6 +335,19 @@ impl Scenario {
                     &format!("expected 0 < rudder_max_deg <= {max} (the ship's limit)"),
                 ));
             }
+            // The orders lie on the control.lattice_deg grid within the bound: a bound below
+            // one grid step leaves 0 as the only order, and the lattice searches panicked on
+            // it (Hooke–Jeeves found no neighbour to explore).
+            if row.rudder_max_deg < c.lattice_deg - 1e-9 {
+                return Err(bad(
+                    &f("rudder_max_deg"),
+                    &row.rudder_max_deg,
+                    &format!(
+                        "expected control.lattice_deg = {} <= rudder_max_deg <= {max} (the ship's limit): the orders lie on the lattice within the bound",
+                        c.lattice_deg
+                    ),
+                ));
+            }
             if let Some(m) = row.max_evals {
                 if m == 0 || m > MAX_EVALS {
                     return Err(bad(
@@ -347,18 +360,28 @@ impl Scenario {
             let name = row.name.clone().unwrap_or_else(|| {
                 format!("{}-{}-{}", row.passage, row.condition, row.rudder_max_deg)
             });
-            front::safe_name(&f("name"), &name)?;
+            front::safe_name(&f("name"), &name).map_err(|mut e| {
+                if row.name.is_none() {
+                    // The case has no name of its own: say where the one checked came from
+                    // (rudder_max_deg = 5e-324 made a 300-character name nobody wrote).
+                    e.reason.push_str(
+                        " (the default name PASSAGE-CONDITION-RUDDER_MAX_DEG: give the case a name)",
+                    );
+                }
+                e
+            })?;
             let stem = front::source::file_stem(&name);
-            if let Some((j, other)) = cases
-                .iter()
-                .enumerate()
-                .find(|(_, c): &(usize, &CaseDef)| front::source::file_stem(&c.name) == stem)
-            {
+            // Compared without letter case: `N-ideal-20` and `n-ideal-20` are one file on a
+            // case-insensitive file system (macOS, Windows), and the second row's files would
+            // overwrite the first's.
+            if let Some((j, other)) = cases.iter().enumerate().find(|(_, c): &(usize, &CaseDef)| {
+                front::source::file_stem(&c.name).eq_ignore_ascii_case(&stem)
+            }) {
                 return Err(bad(
                     &f("name"),
                     &front::source::quoted(&name),
                     &format!(
-                        "case[{j}] is named {:?}: two cases may not share a name (after making it a file name, {stem:?})",
+                        "case[{j}] is named {:?}: two cases may not share a name (after making it a file name, letter case aside: {stem:?})",
                         other.name
                     ),
                 ));
@@ -385,24 +408,23 @@ impl Scenario {
                 ));
             }
         }
-        for (i, st) in raw.optimizer.starts.iter().enumerate() {
-            if let StartSection::Schedule(sch) = st {
-                for (j, v) in sch.iter().enumerate() {
-                    if !v.is_finite() {
-                        return Err(bad(
-                            &format!("optimizer.starts[{i}].schedule[{j}]"),
-                            v,
-                            "expected a finite rudder order [deg]",
-                        ));
-                    }
-                }
-            }
-        }
+        // A NaN or infinite order of a `{ schedule = [...] }` start is checked with the other
+        // orders below, in the words of every door that takes a schedule
+        // (`front::scenario::rudder_orders`: "expected a finite order within ±35 deg...").
         if raw.optimizer.quick_max_evals == 0 {
             return Err(bad(
                 "optimizer.quick_max_evals",
                 &0,
                 "expected at least 1 evaluation",
+            ));
+        }
+        // The quick budget replaces max_evals (`--quick`): the same ceiling (10 000 001 used to
+        // pass and run).
+        if raw.optimizer.quick_max_evals > MAX_EVALS {
+            return Err(bad(
+                "optimizer.quick_max_evals",
+                &raw.optimizer.quick_max_evals,
+                &format!("expected at most {MAX_EVALS} evaluations per method and start"),
             ));
         }
         if raw.optimizer.starts.is_empty() {
@@ -480,12 +502,62 @@ impl Scenario {
                 "expected a horizon in [0, 1800] s (0: rank by the partial cost)",
             ));
         }
+        // The portfolio's first phase gives every start, random start and CMA-ES run at least
+        // one evaluation, whatever the budget: more runs than the smallest budget overran it
+        // (`random:100000` under 300 evaluations made 100 021), `cma_runs = 1000000` ran on
+        // for minutes and `cma_runs = 9223372036854775807` panicked (capacity overflow).
+        if methods.contains(&front::scenario::Method::Portfolio) {
+            let mut runs = o.cma_runs;
+            for st in &o.starts {
+                runs = runs.saturating_add(match st {
+                    StartSection::Random(k) => *k,
+                    _ => 1,
+                });
+            }
+            let starts = runs - o.cma_runs;
+            let mut budget = (o.quick_max_evals, "optimizer.quick_max_evals".to_string());
+            for case in &cases {
+                let b = match case.max_evals {
+                    Some(m) => (m, format!("the max_evals of case {}", case.name)),
+                    None => (o.max_evals, "optimizer.max_evals".to_string()),
+                };
+                if b.0 < budget.0 {
+                    budget = b;
+                }
+            }
+            if runs > budget.0 {
+                let (field, value) = if o.cma_runs > 0 && starts <= budget.0 {
+                    ("optimizer.cma_runs", o.cma_runs.to_string())
+                } else {
+                    (
+                        "optimizer.starts",
+                        front::source::quoted(&format!("{starts} runs")),
+                    )
+                };
+                return Err(bad(
+                    field,
+                    &value,
+                    &format!(
+                        "expected at most {} portfolio runs, one evaluation each of the smallest budget ({} = {}); the starts (random:N counted N times) and optimizer.cma_runs make {runs}",
+                        budget.0, budget.1, budget.0
+                    ),
+                ));
+            }
+        }
         let hj = raw.optimizer.hj_initial_step_deg / raw.control.lattice_deg;
-        if !(hj >= 1.0 && (hj - hj.round()).abs() < 1e-9) {
+        // At most 90 deg, as the Powell step (1e308 used to pass: a whole multiple of the
+        // lattice in floating point).
+        if !(hj >= 1.0
+            && (hj - hj.round()).abs() < 1e-9
+            && raw.optimizer.hj_initial_step_deg <= 90.0)
+        {
             return Err(bad(
                 "optimizer.hj_initial_step_deg",
                 &raw.optimizer.hj_initial_step_deg,
-                "expected a whole multiple (>= 1) of control.lattice_deg",
+                &format!(
+                    "expected a whole multiple (>= 1) of control.lattice_deg = {}, at most 90 deg",
+                    raw.control.lattice_deg
+                ),
             ));
         }
         if !(raw.optimizer.powell_initial_step_deg.is_finite()
@@ -495,7 +567,7 @@ impl Scenario {
             return Err(bad(
                 "optimizer.powell_initial_step_deg",
                 &raw.optimizer.powell_initial_step_deg,
-                "expected a step > 0",
+                "expected a step in (0, 90] deg",
             ));
         }
         // Explicit schedules must fit every case: one order per hold, within its rudder bound.
@@ -1069,6 +1141,25 @@ impl Scenario {
     /// Case by name.
     pub fn case(&self, name: &str) -> Option<&CaseDef> {
         self.cases.iter().find(|c| c.name == name)
+    }
+
+    /// The index of the case `name`, else the one message of every door that takes a case
+    /// name (`shiproute evaluate --case`, Python's `Passage(scenario, case)`), the argument
+    /// named `arg`: `FILE: invalid ARG = "X" (did you mean "Y"?): expected one of A, B, ...`.
+    /// (Python's message used to lack the "did you mean".)
+    pub fn case_index(&self, name: &str, arg: &str) -> Result<usize, String> {
+        if let Some(i) = self.cases.iter().position(|c| c.name == name) {
+            return Ok(i);
+        }
+        let names: Vec<&str> = self.cases.iter().map(|c| c.name.as_str()).collect();
+        let hint = front::source::did_you_mean(name, &names)
+            .map(|s| format!(" (did you mean {s:?}?)"))
+            .unwrap_or_default();
+        Err(format!(
+            "{}: invalid {arg} = {name:?}{hint}: expected one of {}",
+            self.file,
+            names.join(", ")
+        ))
     }
 }
 

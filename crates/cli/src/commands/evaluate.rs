@@ -61,18 +61,9 @@ pub fn run(a: EvaluateArgs) -> Result<(), Failure> {
     let schedule = parse_schedule(&a.schedule)?;
     let loaded = passage::load::load(&a.scenario)?;
     let sc = &loaded.scenario;
-    let Some(case) = sc.case(&a.case) else {
-        let names: Vec<&str> = sc.cases.iter().map(|c| c.name.as_str()).collect();
-        let hint = front::source::did_you_mean(&a.case, &names)
-            .map(|s| format!(" (did you mean {s:?}?)"))
-            .unwrap_or_default();
-        return Err(Failure::Input(anyhow::anyhow!(
-            "{}: invalid --case = {:?}{hint}: expected one of {}",
-            sc.file,
-            a.case,
-            names.join(", ")
-        )));
-    };
+    let case = &sc.cases[sc
+        .case_index(&a.case, "--case")
+        .map_err(|e| Failure::Input(anyhow::anyhow!("{e}")))?];
     // The schedule is an argument, not part of the file: its problems name `--schedule`, in
     // the words Python's `Passage.cost` and `simulate` use (`front::scenario::rudder_orders`).
     sc.check_schedule(case, &schedule, "--schedule")
