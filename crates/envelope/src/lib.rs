@@ -557,17 +557,43 @@ impl Envelope {
         opt.state_beam_cell_scales = shares.state_beam_cell_scales;
         opt.basin_stall_fraction = shares.basin_stall_fraction;
         opt.state_beam_turn_s = shares.state_beam_turn_s;
-        if let Some(m) = raw.max_evals {
-            if m == 0 {
-                return Err(bad("max_evals", &0, "expected at least 1 evaluation"));
+        // Checked here, at the envelope's own fields: 10 000 001 used to be reported at
+        // axes.ships[0] as an `optimizer.max_evals` of the base, and passed unchecked (and
+        // ran) without a ships axis or as the quick budget.
+        let max = passage::MAX_EVALS;
+        for (field, v) in [
+            ("max_evals", raw.max_evals),
+            ("quick_max_evals", raw.quick_max_evals),
+        ] {
+            match v {
+                Some(0) => return Err(bad(field, &0, "expected at least 1 evaluation")),
+                Some(m) if m > max => {
+                    return Err(bad(
+                        field,
+                        &m,
+                        &format!("expected 1 <= {field} <= {max} evaluations per point"),
+                    ))
+                }
+                _ => {}
             }
+        }
+        if let Some(m) = raw.max_evals {
             base_sc.raw.optimizer.max_evals = m;
         }
         if let Some(q) = raw.quick_max_evals {
-            if q == 0 {
-                return Err(bad("quick_max_evals", &0, "expected at least 1 evaluation"));
-            }
             base_sc.raw.optimizer.quick_max_evals = q;
+        }
+        // The orders lie on the base's lattice within the bound: a bound below one grid step
+        // leaves 0 as the only order, and the lattice searches panicked on it.
+        let lattice = base_sc.raw.control.lattice_deg;
+        if raw.rudder_max_deg < lattice - 1e-9 {
+            return Err(bad(
+                "rudder_max_deg",
+                &raw.rudder_max_deg,
+                &format!(
+                    "expected rudder_max_deg >= {lattice} [deg], the base's control.lattice_deg (the orders lie on that lattice within the bound)"
+                ),
+            ));
         }
         let method = match raw.method.as_deref() {
             None => base_sc.methods[0],

@@ -478,6 +478,15 @@ impl ScenarioFile {
             ));
         }
         let min_rudder_deg = c.positive("optimal.min_rudder_deg", o.min_rudder_deg, 10.0)?;
+        // Checked whether or not the rudder is searched (1e308 used to pass with
+        // optimise_rudder = false; with true it is also below each ship's wheel-over rudder).
+        if min_rudder_deg > 90.0 {
+            return Err(c.err(
+                "optimal.min_rudder_deg",
+                front::source::short_number(min_rudder_deg),
+                "expected 0 < min_rudder_deg <= 90 deg",
+            ));
+        }
         let optimal = OptimalSettings {
             method,
             min_wop_nm,
