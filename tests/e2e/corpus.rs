@@ -4,7 +4,8 @@
 //!
 //! `tests/corpus/scenario/*.toml` run as `shiproute optimize FILE`, `tests/corpus/ship/*.toml`
 //! as `shiproute maneuver turning --ship FILE`, `tests/corpus/wop/*.toml` as `shiproute wop
-//! FILE`, `tests/corpus/envelope/*.toml` as `shiproute envelope FILE`.
+//! FILE`, `tests/corpus/envelope/*.toml` as `shiproute envelope FILE`, `tests/corpus/route/*.toml`
+//! as `shiproute route FILE --quick`.
 
 use std::path::{Path, PathBuf};
 
@@ -88,11 +89,28 @@ fn every_malformed_file_fails_with_its_expected_message() {
             failures.push(e);
         }
     }
+    let routes = files("route");
+    assert!(routes.len() >= 3, "route corpus too small");
+    for f in &routes {
+        let p = f.to_str().unwrap();
+        let args = [
+            "route",
+            p,
+            "--quick",
+            "--quiet",
+            "--no-mcap",
+            "--output",
+            out_s,
+        ];
+        if let Err(e) = check(f, &args) {
+            failures.push(e);
+        }
+    }
     assert!(
         failures.is_empty(),
         "{} of {} corpus files failed:\n  {}",
         failures.len(),
-        scenarios.len() + ships.len() + wops.len() + envelopes.len(),
+        scenarios.len() + ships.len() + wops.len() + envelopes.len() + routes.len(),
         failures.join("\n  ")
     );
     // Nothing was written for any of them.
@@ -101,7 +119,7 @@ fn every_malformed_file_fails_with_its_expected_message() {
 
 #[test]
 fn every_corpus_file_has_a_sidecar_and_vice_versa() {
-    for sub in ["scenario", "ship", "envelope"] {
+    for sub in ["scenario", "ship", "envelope", "wop", "route"] {
         for e in std::fs::read_dir(corpus_dir().join(sub)).unwrap() {
             let p = e.unwrap().path();
             let twin = match p.extension().and_then(|x| x.to_str()) {

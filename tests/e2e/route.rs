@@ -247,7 +247,7 @@ fn bad_input_exits_2_naming_file_line_field_and_range() {
         (
             "dt_s = 10.0",
             "dt_s = 60.0",
-            "invalid voyage.dt_s = 60: expected 0 < dt_s <= 20 s",
+            "invalid voyage.dt_s = 60: expected 0.1 <= dt_s <= 20 s",
         ),
         (
             "directions = [\"outbound\", \"return\"]",

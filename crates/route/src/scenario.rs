@@ -202,6 +202,9 @@ fn check(field: &str, v: f64, ok: bool, expected: &str) -> std::result::Result<(
 
 /// The modes of `voyage.mode`.
 pub const MODES: [&str; 2] = ["fixed_rpm", "fixed_eta"];
+/// Shortest `voyage.dt_s` \[s\].
+pub const MIN_DT_S: f64 = 0.1;
+
 /// The values of `voyage.directions`.
 pub const DIRECTIONS: [&str; 2] = ["outbound", "return"];
 
@@ -235,11 +238,13 @@ impl Scenario {
             v.speed_kn > 0.0 && v.speed_kn <= 40.0,
             "expected 0 < speed_kn <= 40 kn",
         )?;
+        // From 0.1 s: dt_s = 5e-324 passed `> 0` and the voyage loop never ended (400 h in
+        // 5e-324 s steps); at 0.1 s a voyage is at most 1.44e7 steps.
         check(
             "voyage.dt_s",
             v.dt_s,
-            v.dt_s > 0.0 && v.dt_s <= 20.0,
-            "expected 0 < dt_s <= 20 s (RK4 with the autopilot diverges from 24 s)",
+            (MIN_DT_S..=20.0).contains(&v.dt_s),
+            "expected 0.1 <= dt_s <= 20 s (RK4 with the autopilot diverges from 24 s)",
         )?;
         if !MODES.contains(&v.mode.as_str()) {
             return Err(FieldError::new(
