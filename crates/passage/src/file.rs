@@ -45,7 +45,7 @@ pub struct ShipSection {
     pub scale: String,
     /// Calm-water speed whose propeller rpm is held through the passage \[kn\].
     pub speed_kn: f64,
-    /// Override of the ship file's rudder rate \[deg/s\].
+    /// Override of the ship file's rudder rate \[deg/s\], in `[0.1, 20]`.
     pub rudder_rate_deg_s: Option<f64>,
 }
 
@@ -130,19 +130,21 @@ pub struct OptimizerSection {
     #[serde(default = "default_max_evals")]
     pub max_evals: usize,
     /// The budget used instead of `max_evals` in quick runs (`shiproute optimize --quick`,
-    /// CI tests).
+    /// CI tests), 1 to `MAX_EVALS` as `max_evals`.
     #[serde(default = "default_quick_max_evals")]
     pub quick_max_evals: usize,
-    /// Initial Hooke–Jeeves step \[deg\] (a multiple of the lattice).
+    /// Initial Hooke–Jeeves step \[deg\] (a whole multiple of the lattice, at most 90).
     #[serde(default = "default_hj_step")]
     pub hj_initial_step_deg: f64,
-    /// Initial Powell step \[deg\].
+    /// Initial Powell step \[deg\], in `(0, 90]`.
     #[serde(default = "default_powell_step")]
     pub powell_initial_step_deg: f64,
     /// Start points: `"zero"` (rudder amidships), `"pilot"` (a look-ahead track-keeping
     /// helmsman sampled at the hold times and snapped to the lattice), `"random:N"` (N seeded
     /// random lattice points; portfolio only) and `{ schedule = [deg, ...] }` (one order per
-    /// hold).
+    /// hold). Portfolio: the starts (`random:N` counted N times) and `cma_runs` together at
+    /// most the smallest budget (`quick_max_evals`, `max_evals`, a case's `max_evals`), one
+    /// evaluation each at least.
     #[serde(default = "default_starts")]
     pub starts: Vec<StartSection>,
     /// Seed of every random choice of the portfolio (seeded per run, not per thread).
@@ -261,7 +263,8 @@ pub struct CaseSection {
     pub passage: String,
     /// Condition key.
     pub condition: String,
-    /// Rudder orders lie within ± this \[deg\].
+    /// Rudder orders lie within ± this \[deg\]: from `control.lattice_deg` (the orders lie on
+    /// that lattice) to the ship's limit.
     pub rudder_max_deg: f64,
     /// This case's evaluation budget instead of `optimizer.max_evals` (a case with more
     /// orders may need more); `--quick` runs use `optimizer.quick_max_evals` for every case.

@@ -149,7 +149,9 @@ impl Scenario {
                     "expected a rate > 0",
                 ));
             }
-            front::in_range("ship.rudder_rate_deg_s", rate, 0.0, 20.0, "deg/s")?;
+            // From 0.1 deg/s, the lowest rate a ship file may give (5e-324 passed: a rudder that
+            // never moves).
+            front::in_range("ship.rudder_rate_deg_s", rate, 0.1, 20.0, "deg/s")?;
             ship.particulars.rudder_rate = rate.to_radians();
         }
         let speed_kn = front::scenario::speed_kn("ship.speed_kn", raw.ship.speed_kn)?;

@@ -54,7 +54,7 @@ pub struct VoyageSpec {
     pub mode: String,
     /// Largest significant wave height a route may meet \[m\] (none: no limit).
     pub max_hs_m: Option<f64>,
-    /// Time step \[s\].
+    /// Time step \[s\], in `[MIN_DT_S, 20]`.
     #[serde(default = "default_dt")]
     pub dt_s: f64,
 }
