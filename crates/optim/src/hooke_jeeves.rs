@@ -537,7 +537,9 @@ where
         pts.push(p);
     }
     let vals = ev.eval_batch(&pts)?;
-    let fc = fcenter.unwrap_or(vals[0]);
+    // Lazily: without trial moves (a one-point lattice) and with the centre known, `vals` is
+    // empty.
+    let fc = fcenter.unwrap_or_else(|| vals[0]);
 
     let mut chosen: Vec<Option<(S::C, f64)>> = vec![None; n];
     let mut best: Option<(usize, f64)> = None;

@@ -686,7 +686,9 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
                 return;
             }
         }
-        while self.ev.remaining() > 0 {
+        // A lattice of one point has no kick that moves (the loop below would spin).
+        let stuck = (0..grid.dim()).all(|i| grid.span(i) <= 1);
+        while !stuck && self.ev.remaining() > 0 {
             if self.give_up > 0 && self.ev.evals - self.best_at >= self.give_up {
                 // What is left goes back to the portfolio, not to a later advance.
                 self.gave_up = true;
