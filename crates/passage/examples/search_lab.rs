@@ -95,8 +95,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "sb_per_cell" => pf.state_beam.per_cell = v.parse()?,
             "sb_radius" => pf.state_beam.radius = Some(v.parse()?),
             // A DP ensemble: the cell scales of state beams sharing the state-beam share.
+            // Without `sb_turns=`, every member ranks as the single state beam (`sb_rank=`,
+            // `turn=`), not by the scenario's per-member horizons.
             "sb_scales" => {
-                pf.state_beam_scales = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?
+                pf.state_beam_scales =
+                    v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
+                if !args.iter().any(|a| a.starts_with("sb_turns=")) {
+                    pf.state_beam_horizons.clear();
+                }
             }
             // Nested bounds as in the matrix: a case starts from the best schedule (same
             // seed) of the cases nested below it, which run first when named in `cases=`.
@@ -230,12 +236,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             } else {
                 pf.state_beam_scales.clone()
             };
-            for scale in scales {
-                let sb = optim::StateBeam {
+            for (k, scale) in scales.into_iter().enumerate() {
+                let mut sb = optim::StateBeam {
                     max_evals: budget,
                     cell_scale: scale,
                     ..pf.state_beam.clone()
                 };
+                // Each member's look-ahead (`sb_turns=`, the scenario's state_beam_turns_s).
+                if let Some(&h) = pf.state_beam_horizons.get(k) {
+                    (sb.ranking, sb.horizon) = if h > 0.0 {
+                        (optim::Ranking::Estimate, Some(h))
+                    } else {
+                        (optim::Ranking::Partial, None)
+                    };
+                }
                 let t0 = Instant::now();
                 let from: Vec<Vec<f64>> = if dp_start.is_empty() {
                     Vec::new()
