@@ -1808,6 +1808,28 @@ mod tests {
             ..base.clone()
         };
         assert_eq!(run(&listed, 1), one);
+        // A member's horizon is its ranking: 0 the partial cost (the default state beam's),
+        // h > 0 the estimate over h stages, bit for bit as a state beam set that way.
+        let partial = Portfolio {
+            state_beam_scales: vec![2.0],
+            state_beam_horizons: vec![0.0],
+            ..base.clone()
+        };
+        assert_eq!(run(&partial, 1), one);
+        let estimate = Portfolio {
+            state_beam: StateBeam {
+                ranking: Ranking::Estimate,
+                horizon: Some(1.5),
+                ..base.state_beam.clone()
+            },
+            ..base.clone()
+        };
+        let member = Portfolio {
+            state_beam_scales: vec![2.0],
+            state_beam_horizons: vec![1.5],
+            ..base.clone()
+        };
+        assert_eq!(run(&member, 1), run(&estimate, 1));
         let reserve = ((base.polish_reserve * polish_neighbourhood(TARGET.len()) as f64) as usize)
             .min(base.max_evals / 3);
         let share = ((base.max_evals - reserve) as f64 * 0.3) as usize;
@@ -1882,6 +1904,25 @@ mod tests {
             },
             Portfolio {
                 state_beam_scales: vec![f64::NAN],
+                ..base.clone()
+            },
+            Portfolio {
+                state_beam_scales: vec![2.0, 3.0],
+                state_beam_horizons: vec![1.0],
+                ..base.clone()
+            },
+            Portfolio {
+                state_beam_horizons: vec![1.0],
+                ..base.clone()
+            },
+            Portfolio {
+                state_beam_scales: vec![2.0],
+                state_beam_horizons: vec![-1.0],
+                ..base.clone()
+            },
+            Portfolio {
+                state_beam_scales: vec![2.0],
+                state_beam_horizons: vec![f64::INFINITY],
                 ..base.clone()
             },
             Portfolio {

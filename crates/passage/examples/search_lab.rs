@@ -98,8 +98,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             // Without `sb_turns=`, every member ranks as the single state beam (`sb_rank=`,
             // `turn=`), not by the scenario's per-member horizons.
             "sb_scales" => {
-                pf.state_beam_scales =
-                    v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
+                pf.state_beam_scales = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
                 if !args.iter().any(|a| a.starts_with("sb_turns=")) {
                     pf.state_beam_horizons.clear();
                 }
