@@ -10,7 +10,7 @@ use crate::cmaes::CmaEs;
 use crate::eval::{Evaluator, Exhausted};
 use crate::grid::Grid;
 use crate::rng::Rng;
-use crate::state_beam::{Ranking, StateBeam};
+use crate::state_beam::StateBeam;
 use crate::{Bounds, Error, HookeJeeves};
 
 /// Steps of the polish neighbourhood, in lattice spacings.
@@ -1276,11 +1276,7 @@ impl Portfolio {
                     ..self.state_beam.clone()
                 };
                 if let Some(&h) = self.state_beam_horizons.get(k) {
-                    (run.ranking, run.horizon) = if h > 0.0 {
-                        (Ranking::Estimate, Some(h))
-                    } else {
-                        (Ranking::Partial, None)
-                    };
+                    run = run.with_look_ahead(h);
                 }
                 if let Ok(r) = run.minimize(problem, grid, &from) {
                     let idx = grid.nearest(&r.x);
@@ -1818,7 +1814,7 @@ mod tests {
         assert_eq!(run(&partial, 1), one);
         let estimate = Portfolio {
             state_beam: StateBeam {
-                ranking: Ranking::Estimate,
+                ranking: crate::Ranking::Estimate,
                 horizon: Some(1.5),
                 ..base.state_beam.clone()
             },

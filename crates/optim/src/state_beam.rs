@@ -163,6 +163,23 @@ struct Cand<C> {
 }
 
 impl StateBeam {
+    /// This state beam ranked with a look-ahead of `h` stages: for `h > 0`
+    /// [`Ranking::Estimate`] over [`horizon`](Self::horizon) `h`, for `h = 0`
+    /// [`Ranking::Partial`] (a member of the portfolio's DP ensemble,
+    /// [`Portfolio::state_beam_horizons`](crate::Portfolio::state_beam_horizons)).
+    pub fn with_look_ahead(self, h: f64) -> StateBeam {
+        let (ranking, horizon) = if h > 0.0 {
+            (Ranking::Estimate, Some(h))
+        } else {
+            (Ranking::Partial, None)
+        };
+        StateBeam {
+            ranking,
+            horizon,
+            ..self
+        }
+    }
+
     fn completes(&self) -> bool {
         matches!(self.ranking, Ranking::Incumbent | Ranking::Policy(_))
     }

@@ -243,11 +243,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 };
                 // Each member's look-ahead (`sb_turns=`, the scenario's state_beam_turns_s).
                 if let Some(&h) = pf.state_beam_horizons.get(k) {
-                    (sb.ranking, sb.horizon) = if h > 0.0 {
-                        (optim::Ranking::Estimate, Some(h))
-                    } else {
-                        (optim::Ranking::Partial, None)
-                    };
+                    sb = sb.with_look_ahead(h);
                 }
                 let t0 = Instant::now();
                 let from: Vec<Vec<f64>> = if dp_start.is_empty() {
