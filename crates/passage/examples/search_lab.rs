@@ -103,8 +103,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     pf.state_beam_horizons.clear();
                 }
             }
-            // Nested bounds as in the matrix: a case starts from the best schedule (same
-            // seed) of the cases nested below it, which run first when named in `cases=`.
             // The horizons [s] of the ensemble's members (one per `sb_scales=` entry; 0: the
             // partial cost), as `optimizer.state_beam_turns_s`.
             "sb_turns" => {
@@ -114,6 +112,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .map(|x| x.parse::<f64>().map(|t| t / hold))
                     .collect::<Result<_, _>>()?
             }
+            // Nested bounds as in the matrix: a case starts from the best schedule (same
+            // seed) of the cases nested below it, which run first when named in `cases=`.
             "nested" => nested = v == "1",
             "sb_rank" => {
                 pf.state_beam.ranking = match v {
