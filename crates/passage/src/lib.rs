@@ -497,11 +497,14 @@ impl Scenario {
                 "expected a share in [0, 1] (0: off)",
             ));
         }
-        if !(0.0..=1800.0).contains(&o.state_beam_turn_s) {
+        // The lane-aware horizons, the single one and the ensemble's: one range, one message.
+        let turn_ok = |t: &f64| (0.0..=1800.0).contains(t);
+        let turn_range = "expected a horizon in [0, 1800] s (0: rank by the partial cost)";
+        if !turn_ok(&o.state_beam_turn_s) {
             return Err(bad(
                 "optimizer.state_beam_turn_s",
                 &o.state_beam_turn_s,
-                "expected a horizon in [0, 1800] s (0: rank by the partial cost)",
+                turn_range,
             ));
         }
         let (turns, scales) = (&o.state_beam_turns_s, &o.state_beam_cell_scales);
@@ -515,15 +518,11 @@ impl Scenario {
                 ),
             ));
         }
-        if let Some((i, v)) = turns
-            .iter()
-            .enumerate()
-            .find(|(_, v)| !(0.0..=1800.0).contains(*v))
-        {
+        if let Some((i, v)) = turns.iter().enumerate().find(|(_, v)| !turn_ok(v)) {
             return Err(bad(
                 &format!("optimizer.state_beam_turns_s[{i}]"),
                 v,
-                "expected a horizon in [0, 1800] s (0: rank by the partial cost)",
+                turn_range,
             ));
         }
         // The portfolio's first phase gives every start, random start and CMA-ES run at least
