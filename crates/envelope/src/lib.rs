@@ -547,7 +547,8 @@ impl Envelope {
             .scenario;
         // The sweep's points search with the portfolio's own beam shares, not the base's
         // (scenarios/bosporus.toml sets `beam_fraction`, `state_beam_fraction`, the state
-        // beams' cell scales and basin switching for its 40 000-evaluation matrix): the envelope's
+        // beams' cell scales, horizons and jitters, basin switching and a race of three chains
+        // for its 40 000-evaluation matrix): the envelope's
         // 3 000-evaluation points, figures and verdicts were measured with the defaults.
         let shares = passage::file::OptimizerSection::default();
         let opt = &mut base_sc.raw.optimizer;
@@ -558,6 +559,9 @@ impl Envelope {
         opt.basin_stall_fraction = shares.basin_stall_fraction;
         opt.state_beam_turn_s = shares.state_beam_turn_s;
         opt.state_beam_turns_s = shares.state_beam_turns_s;
+        opt.state_beam_cell_jitters = shares.state_beam_cell_jitters;
+        opt.race_fraction = shares.race_fraction;
+        opt.ils_chains = shares.ils_chains;
         // Checked here, at the envelope's own fields: 10 000 001 used to be reported at
         // axes.ships[0] as an `optimizer.max_evals` of the base, and passed unchecked (and
         // ran) without a ships axis or as the quick budget.

@@ -85,6 +85,9 @@ fn bundled_envelope_loads() {
         assert_eq!(o.basin_stall_fraction, 0.0, "{}", ship.name);
         assert_eq!(o.state_beam_turn_s, 0.0, "{}", ship.name);
         assert!(o.state_beam_turns_s.is_empty(), "{}", ship.name);
+        assert!(o.state_beam_cell_jitters.is_empty(), "{}", ship.name);
+        assert_eq!(o.race_fraction, 0.0, "{}", ship.name);
+        assert_eq!(o.ils_chains, defaults.ils_chains, "{}", ship.name);
     }
 }
 

@@ -12,7 +12,8 @@
 //!   in input order;
 //! * global lattice searches: [`CmaEs`] (IPOP restarts, lattice-rounded),
 //!   [`IteratedLocalSearch`], [`LatticePolish`] (all single and pair moves of
-//!   ±1, ±2 spacings: a local-optimality certificate) and the [`Portfolio`] that
+//!   ±1, ±2 spacings and every single move to another value: a local-optimality
+//!   certificate) and the [`Portfolio`] that
 //!   runs multi-start Hooke–Jeeves, CMA-ES and iterated local search under one
 //!   evaluation budget and polishes the best point;
 //! * [`BeamSearch`] — stage-wise beam search with rollout completions for [`Sequential`]
@@ -71,8 +72,8 @@ pub use grid::Grid;
 pub use hooke_jeeves::{Exploration, HookeJeeves};
 pub use parallel::{multi_start, run_many, Job, Method, Minimizer, MultiStartResult, OptimJob};
 pub use portfolio::{
-    polish_neighbourhood, IlsSettings, IteratedLocalSearch, LatticePolish, MethodTrace,
-    PolishResult, Portfolio, PortfolioResult, PortfolioRun, Start,
+    polish_neighbourhood, polish_wide_singles, IlsSettings, IteratedLocalSearch, LatticePolish,
+    MethodTrace, PolishResult, Portfolio, PortfolioResult, PortfolioRun, Start, POLISH_WIDE_MAX,
 };
 pub use powell::Powell;
 pub use result::{HistoryEntry, OptimResult, Termination};

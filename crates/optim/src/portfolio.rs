@@ -16,10 +16,25 @@ use crate::{Bounds, Error, HookeJeeves};
 /// Steps of the polish neighbourhood, in lattice spacings.
 const POLISH_STEPS: [i64; 4] = [1, -1, 2, -2];
 
-/// Size of the polish neighbourhood of a point with `n` variables (upper bound: moves that
-/// leave the box are skipped): `4n` single moves and `16·n(n−1)/2` pair moves.
+/// Size of the ±1, ±2 part of the polish neighbourhood of a point with `n` variables (upper
+/// bound: moves that leave the box are skipped): `4n` single moves and `16·n(n−1)/2` pair
+/// moves. The wide single moves add at most `values − 5` per variable.
 pub fn polish_neighbourhood(n: usize) -> usize {
     4 * n + 16 * n * n.saturating_sub(1) / 2
+}
+
+/// Variables with at most this many lattice values are also polished by **wide single
+/// moves**: to every other value of their range, not only ±1, ±2 spacings.
+pub const POLISH_WIDE_MAX: i64 = 64;
+
+/// Wide single moves of the polish at a point of `grid`: every value beyond ±2 spacings of
+/// each variable with at most [`POLISH_WIDE_MAX`] values (at most; fewer near a bound).
+pub fn polish_wide_singles(grid: &Grid) -> usize {
+    (0..grid.dim())
+        .map(|i| grid.hi[i] - grid.lo[i] + 1)
+        .filter(|&v| v <= POLISH_WIDE_MAX)
+        .map(|v| v.saturating_sub(5) as usize)
+        .sum()
 }
 
 /// Index of the first smallest of `vals` that is below `bound` (`None` if none is). The
@@ -34,12 +49,19 @@ fn first_min_below(vals: &[f64], bound: f64) -> Option<usize> {
     best
 }
 
-/// Best-improvement descent over all single moves and then all pair moves of ±1 and ±2
-/// lattice spacings, until none improves: the point is then **certified** locally optimal on
-/// the lattice for that neighbourhood (`certified` in [`PolishResult`]). Singles are tried
-/// first; pairs `(i, j)` are tried in batches of fixed `i`, and the best improving move of the
-/// first batch that has one is taken. Batches are evaluated concurrently; the result does not
-/// depend on the thread count.
+/// Best-improvement descent over all single moves of ±1 and ±2 lattice spacings, then the
+/// wide single moves (every other value of each variable with at most [`POLISH_WIDE_MAX`]
+/// values), then all pair moves of ±1 and ±2 spacings, until none improves: the point is then
+/// **certified** locally optimal on the lattice for that neighbourhood (`certified` in
+/// [`PolishResult`]). Pairs `(i, j)` are tried in batches of fixed `i`, and the best improving
+/// move of the first batch that has one is taken. Batches are evaluated concurrently; the
+/// result does not depend on the thread count.
+///
+/// The wide singles were added because a chain's moves are small: the Bosporus N ideal ±35°
+/// chain ended at a point certified for ±1, ±2 whose 17th order was −35° where +35° is 5.3 m s
+/// cheaper (the orders near the end only steer the last minutes, so a full swing there is one
+/// move, not a path of small ones). They cost at most `n · (values − 5)` evaluations more per
+/// pass, few against the pairs' `8 n (n − 1)`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LatticePolish {
     /// Evaluation budget (>= 1). Default `20_000`.
@@ -66,8 +88,9 @@ pub struct PolishResult {
     pub f: f64,
     /// Objective calls.
     pub evaluations: usize,
-    /// No single or pair move of ±1, ±2 spacings improves `f` (the full neighbourhood was
-    /// evaluated at `x`).
+    /// No single or pair move of ±1, ±2 spacings and no single move to another value (of a
+    /// variable with at most [`POLISH_WIDE_MAX`] values) improves `f` (the full neighbourhood
+    /// was evaluated at `x`).
     pub certified: bool,
     /// Moves taken.
     pub moves: usize,
@@ -134,8 +157,8 @@ where
     let ok = |i: usize, v: i64| v >= grid.lo[i] && v <= grid.hi[i];
     let mut moves = 0;
     'outer: loop {
-        // Batches: the singles, then the pairs (i, ·) for each i.
-        for batch in 0..=n {
+        // Batches: the singles, the wide singles, then the pairs (i, ·) for each i.
+        for batch in 0..=n + 1 {
             let mut cand: Vec<Vec<i64>> = Vec::new();
             if batch == 0 {
                 for i in 0..n {
@@ -147,8 +170,21 @@ where
                         }
                     }
                 }
+            } else if batch == 1 {
+                for i in 0..n {
+                    if grid.hi[i] - grid.lo[i] + 1 > POLISH_WIDE_MAX {
+                        continue;
+                    }
+                    for v in grid.lo[i]..=grid.hi[i] {
+                        if (v - x[i]).abs() > 2 {
+                            let mut y = x.clone();
+                            y[i] = v;
+                            cand.push(y);
+                        }
+                    }
+                }
             } else {
-                let i = batch - 1;
+                let i = batch - 2;
                 for j in (i + 1)..n {
                     for di in POLISH_STEPS {
                         for dj in POLISH_STEPS {
@@ -964,7 +1000,8 @@ pub struct PortfolioResult {
     pub f: f64,
     /// Objective calls of all phases (<= the budget).
     pub evaluations: usize,
-    /// The final polish found no improving single or pair move of ±1, ±2 spacings.
+    /// The final polish found no improving single or pair move of ±1, ±2 spacings nor
+    /// single move to another value ([`LatticePolish`]).
     pub certified: bool,
     /// Every independent run (phase 0: the beams; phase 1: Hooke–Jeeves from each start and
     /// from the random starts, the CMA-ES runs; phase 2: the iterated-local-search chains), in
@@ -1066,8 +1103,15 @@ pub struct Portfolio {
     /// (scale, horizon) pairs are several draws. Empty (default): every member ranks as
     /// `state_beam`.
     pub state_beam_horizons: Vec<f64>,
-    /// Evaluations held back for the final polish, in polish neighbourhoods (at most a third
-    /// of the budget). Default `1.1`.
+    /// The cell-grid jitters of the ensemble's members ([`StateBeam::cell_jitter`]: 0 none,
+    /// otherwise the seed of a per-feature shift), one per entry of
+    /// [`state_beam_scales`](Self::state_beam_scales). A shifted grid merges other prefixes,
+    /// so one scale with several jitters is several draws. Empty (default): every member
+    /// uses `state_beam.cell_jitter`.
+    pub state_beam_jitters: Vec<u64>,
+    /// Evaluations held back for the final polish, in polish neighbourhoods
+    /// ([`polish_neighbourhood`] plus [`polish_wide_singles`]; at most a third of the budget).
+    /// Default `1.1`.
     pub polish_reserve: f64,
     /// Acceptance of the iterated-local-search chains.
     pub ils: IlsSettings,
@@ -1105,6 +1149,7 @@ impl Default for Portfolio {
             state_beam: StateBeam::default(),
             state_beam_scales: Vec::new(),
             state_beam_horizons: Vec::new(),
+            state_beam_jitters: Vec::new(),
             polish_reserve: 1.1,
             ils: IlsSettings::default(),
             elite_size: 0,
@@ -1205,6 +1250,18 @@ impl Portfolio {
                 ),
             ));
         }
+        if !self.state_beam_jitters.is_empty()
+            && self.state_beam_jitters.len() != self.state_beam_scales.len()
+        {
+            return Err(Error::invalid(
+                "state_beam_jitters",
+                format!("{} jitters", self.state_beam_jitters.len()),
+                format!(
+                    "needs one per cell scale of state_beam_scales ({})",
+                    self.state_beam_scales.len()
+                ),
+            ));
+        }
         if let Some(h) = self
             .state_beam_horizons
             .iter()
@@ -1277,6 +1334,9 @@ impl Portfolio {
                 };
                 if let Some(&h) = self.state_beam_horizons.get(k) {
                     run = run.with_look_ahead(h);
+                }
+                if let Some(&j) = self.state_beam_jitters.get(k) {
+                    run.cell_jitter = j;
                 }
                 if let Ok(r) = run.minimize(problem, grid, &from) {
                     let idx = grid.nearest(&r.x);
@@ -1376,8 +1436,8 @@ impl Portfolio {
                 "give a start point, a random start or a CMA-ES run",
             ));
         }
-        let reserve = ((self.polish_reserve * polish_neighbourhood(n) as f64) as usize)
-            .min(self.max_evals / 3);
+        let hood = polish_neighbourhood(n) + polish_wide_singles(&grid);
+        let reserve = ((self.polish_reserve * hood as f64) as usize).min(self.max_evals / 3);
         // Phase 0: the beams (sequential problems only).
         let out0: Vec<RunOut> = match phase0 {
             Some(p0) => {
@@ -1501,6 +1561,9 @@ impl Portfolio {
             let w = alive[0];
             let rest = left2.saturating_sub(spent2);
             self.advance_chain(&mut chains[w], grid, rest);
+            // What the leader spent (less than `rest` when it gave its basin up): basin
+            // switching below has only what is left after it.
+            spent2 = chains.iter().map(|c| c.ev.evals).sum();
             rounds = 0;
         }
         for r in 0..rounds {
@@ -1826,8 +1889,23 @@ mod tests {
             ..base.clone()
         };
         assert_eq!(run(&member, 1), run(&estimate, 1));
-        let reserve = ((base.polish_reserve * polish_neighbourhood(TARGET.len()) as f64) as usize)
-            .min(base.max_evals / 3);
+        // A member's jitter is its cell grid's shift, bit for bit as a state beam set that way.
+        let shifted = Portfolio {
+            state_beam: StateBeam {
+                cell_jitter: 7,
+                ..base.state_beam.clone()
+            },
+            ..base.clone()
+        };
+        let jittered = Portfolio {
+            state_beam_scales: vec![2.0],
+            state_beam_jitters: vec![7],
+            ..base.clone()
+        };
+        assert_eq!(run(&jittered, 1), run(&shifted, 1));
+        let hood =
+            polish_neighbourhood(TARGET.len()) + polish_wide_singles(&Grid::new(&b, 1.0).unwrap());
+        let reserve = ((base.polish_reserve * hood as f64) as usize).min(base.max_evals / 3);
         let share = ((base.max_evals - reserve) as f64 * 0.3) as usize;
         for (scales, chains, race, stall) in [
             (vec![1.0, 2.0, 3.0], 1, 0.0, 0.0),
@@ -1836,6 +1914,9 @@ mod tests {
             (vec![], 2, 0.2, 0.0),
             (vec![1.0, 2.0, 3.0], 1, 0.0, 0.05),
             (vec![1.0, 2.0, 3.0], 2, 0.0, 0.05),
+            // A race whose leader gives its basin up: the next chain gets only what the
+            // leader left (it used to get the leader's whole allowance again).
+            (vec![1.0, 2.0, 3.0], 3, 0.1, 0.3),
         ] {
             let pf = Portfolio {
                 state_beam_scales: scales.clone(),
@@ -1847,6 +1928,19 @@ mod tests {
             let r1 = run(&pf, 1);
             assert_eq!(run(&pf, 2), r1, "{scales:?} {chains} {race} {stall}");
             assert!(r1.evaluations <= pf.max_evals, "{}", r1.evaluations);
+            // The chains keep to what phases 0 and 1 leave less the polish reserve.
+            let by = |ils: bool| -> usize {
+                r1.runs
+                    .iter()
+                    .filter(|r| (r.method == "ils") == ils)
+                    .map(|r| r.evaluations)
+                    .sum()
+            };
+            assert!(
+                by(true) <= pf.max_evals - reserve - by(false),
+                "{:?}",
+                r1.runs
+            );
             assert!(r1.f <= f0 && r1.f >= dp_optimum() - 1e-9);
             assert_eq!(r1.f, Track.cost_plain(&r1.x));
             let dps: Vec<&PortfolioRun> = r1
@@ -1919,6 +2013,11 @@ mod tests {
             Portfolio {
                 state_beam_scales: vec![2.0],
                 state_beam_horizons: vec![f64::INFINITY],
+                ..base.clone()
+            },
+            Portfolio {
+                state_beam_scales: vec![2.0, 3.0],
+                state_beam_jitters: vec![1],
                 ..base.clone()
             },
             Portfolio {

@@ -5,9 +5,9 @@
 
 use optim::test_functions::rastrigin;
 use optim::{
-    polish_neighbourhood, BeamSearch, Bounds, CmaEs, Grid, HookeJeeves, IlsSettings,
-    IteratedLocalSearch, LatticePolish, Portfolio, PortfolioResult, Sequential, Staged,
-    StagedCache, Start, Tail,
+    polish_neighbourhood, polish_wide_singles, BeamSearch, Bounds, CmaEs, Grid, HookeJeeves,
+    IlsSettings, IteratedLocalSearch, LatticePolish, Portfolio, PortfolioResult, Sequential,
+    Staged, StagedCache, Start, Tail,
 };
 
 /// Rastrigin shifted so that the optimum is at `SHIFT` (inside the box [-5, 5]).
@@ -58,7 +58,7 @@ fn portfolio_on_1_and_2_threads(p: &Portfolio, start: &Start, b: &Bounds) -> Por
 }
 
 #[test]
-fn local_search_stalls_where_the_polish_certifies_a_local_minimum() {
+fn local_search_stalls_where_the_polish_reaches_the_optimum_of_a_separable_function() {
     let (b, g) = grid();
     let far = [-4.0, 4.0, -4.0, 4.0, -4.0, 4.0, -4.0, 4.0];
     let hj = HookeJeeves {
@@ -71,11 +71,28 @@ fn local_search_stalls_where_the_polish_certifies_a_local_minimum() {
     let p = LatticePolish::default()
         .minimize(shifted, &r.x, &g)
         .unwrap();
-    // An integer offset from the optimum: a certified lattice local minimum, not the optimum.
+    // The wide single moves minimise each variable over its whole range, and a point of a
+    // separable function that no single move improves is its lattice optimum: the ±1, ±2
+    // moves alone stop at an integer offset (cost > 50) from it.
     assert!(p.certified);
-    assert!(p.f > 50.0 && p.f <= r.f);
-    assert!(p.evaluations <= polish_neighbourhood(8) + 1);
-    // The certificate is honest: no single or pair move of 1 or 2 spacings improves.
+    assert!(p.f < 1e-9, "{}", p.f);
+    // From the optimum, one neighbourhood certifies it: the ±1, ±2 moves and the wide
+    // singles (41 values, 36 of them beyond ±2).
+    assert_eq!(polish_wide_singles(&g), 8 * 36);
+    let at = LatticePolish::default()
+        .minimize(shifted, &SHIFT, &g)
+        .unwrap();
+    assert!(at.certified && at.moves == 0);
+    assert!(at.evaluations <= polish_neighbourhood(8) + polish_wide_singles(&g) + 1);
+    // The certificate is honest: no single move to any value improves...
+    for i in 0..8 {
+        for k in 0..=40 {
+            let mut y = p.x.clone();
+            y[i] = -5.0 + 0.25 * k as f64;
+            assert!(shifted(&y) >= p.f, "{y:?}");
+        }
+    }
+    // ... and no pair move of 1 or 2 spacings.
     for i in 0..8 {
         for j in i..8 {
             for di in [-0.5, -0.25, 0.25, 0.5] {
@@ -92,6 +109,22 @@ fn local_search_stalls_where_the_polish_certifies_a_local_minimum() {
             }
         }
     }
+}
+
+#[test]
+fn the_polish_swings_one_variable_across_a_barrier() {
+    // x0 has a local minimum at 0 (cost 0) and the global one at 3 (cost −1), with a barrier
+    // between that no move of ±1, ±2 spacings crosses; the others are a bowl at 0.
+    let f = |x: &[f64]| {
+        let g = (x[0] * x[0]).min((x[0] - 3.0) * (x[0] - 3.0) - 1.0);
+        g + x[1..].iter().map(|v| v * v).sum::<f64>()
+    };
+    let (_, g) = grid();
+    let p = LatticePolish::default().minimize(f, &[0.0; 8], &g).unwrap();
+    assert!(p.certified);
+    assert_eq!(p.x, [3.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    assert_eq!(p.f, -1.0);
+    assert_eq!(p.moves, 1);
 }
 
 #[test]
@@ -222,7 +255,8 @@ fn portfolio_chains_by_successive_halving() {
     };
     let r1 = portfolio_on_1_and_2_threads(&p, &start, &b);
     assert!(r1.evaluations <= 12_000);
-    let reserve = (1.1 * polish_neighbourhood(8) as f64) as usize;
+    let (_, g) = grid();
+    let reserve = (1.1 * (polish_neighbourhood(8) + polish_wide_singles(&g)) as f64) as usize;
     assert!(
         r1.evaluations >= 12_000 - reserve - reserve / 4,
         "{}",

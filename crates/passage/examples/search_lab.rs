@@ -26,7 +26,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         state_beam: sc.state_beam(),
         state_beam_scales: sc.raw.optimizer.state_beam_cell_scales.clone(),
         state_beam_horizons: sc.state_beam_horizons(),
+        state_beam_jitters: sc.raw.optimizer.state_beam_cell_jitters.clone(),
         basin_stall: sc.raw.optimizer.basin_stall_fraction,
+        race_fraction: sc.raw.optimizer.race_fraction,
         ..Portfolio::default()
     };
     let mut cases: Vec<String> = sc.cases.iter().map(|c| c.name.clone()).collect();
@@ -95,12 +97,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "sb_per_cell" => pf.state_beam.per_cell = v.parse()?,
             "sb_radius" => pf.state_beam.radius = Some(v.parse()?),
             // A DP ensemble: the cell scales of state beams sharing the state-beam share.
-            // Without `sb_turns=`, every member ranks as the single state beam (`sb_rank=`,
-            // `turn=`), not by the scenario's per-member horizons.
+            // Without `sb_turns=` (`sb_jitters=`), every member ranks (is shifted) as the single
+            // state beam (`sb_rank=`, `turn=`, `sb_jitter=`), not by the scenario's per-member
+            // horizons (jitters).
             "sb_scales" => {
                 pf.state_beam_scales = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?;
                 if !args.iter().any(|a| a.starts_with("sb_turns=")) {
                     pf.state_beam_horizons.clear();
+                }
+                if !args.iter().any(|a| a.starts_with("sb_jitters=")) {
+                    pf.state_beam_jitters.clear();
                 }
             }
             // The horizons [s] of the ensemble's members (one per `sb_scales=` entry; 0: the
@@ -111,6 +117,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .split(',')
                     .map(|x| x.parse::<f64>().map(|t| t / hold))
                     .collect::<Result<_, _>>()?
+            }
+            // The cell-grid jitter seeds of the ensemble's members (one per `sb_scales=`
+            // entry; 0: none), as `optimizer.state_beam_cell_jitters`.
+            "sb_jitters" => {
+                pf.state_beam_jitters = v.split(',').map(|x| x.parse()).collect::<Result<_, _>>()?
             }
             // Nested bounds as in the matrix: a case starts from the best schedule (same
             // seed) of the cases nested below it, which run first when named in `cases=`.
@@ -244,6 +255,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 // Each member's look-ahead (`sb_turns=`, the scenario's state_beam_turns_s).
                 if let Some(&h) = pf.state_beam_horizons.get(k) {
                     sb = sb.with_look_ahead(h);
+                }
+                if let Some(&j) = pf.state_beam_jitters.get(k) {
+                    sb.cell_jitter = j;
                 }
                 let t0 = Instant::now();
                 let from: Vec<Vec<f64>> = if dp_start.is_empty() {

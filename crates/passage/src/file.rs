@@ -199,6 +199,19 @@ pub struct OptimizerSection {
     /// every member ranks by `state_beam_turn_s`.
     #[serde(default)]
     pub state_beam_turns_s: Vec<f64>,
+    /// Portfolio: the cell-grid jitter of each member of the DP ensemble, one per entry of
+    /// `state_beam_cell_scales` (`optim::StateBeam::cell_jitter`: 0 none, otherwise the seed
+    /// of a shift of every feature's cell grid by a uniform fraction of a cell). A shifted
+    /// grid merges other prefixes, so one (scale, horizon) pair with two jitters is two
+    /// draws. Empty (default): no member is shifted.
+    #[serde(default)]
+    pub state_beam_cell_jitters: Vec<u64>,
+    /// Portfolio: a **race** of the iterated-local-search chains
+    /// (`optim::Portfolio::race_fraction`), as a fraction of the chains' budget in
+    /// `[0, 1/ils_chains]`: every chain (one per best distinct point) first advances by that
+    /// share, then the best of them goes on alone. 0 (default): successive halving.
+    #[serde(default)]
+    pub race_fraction: f64,
 }
 
 /// One entry of `optimizer.starts` (the kit's start points).
@@ -223,6 +236,8 @@ impl Default for OptimizerSection {
             basin_stall_fraction: 0.0,
             state_beam_turn_s: 0.0,
             state_beam_turns_s: Vec::new(),
+            state_beam_cell_jitters: Vec::new(),
+            race_fraction: 0.0,
         }
     }
 }

@@ -525,6 +525,25 @@ impl Scenario {
                 turn_range,
             ));
         }
+        let jitters = &o.state_beam_cell_jitters;
+        if !jitters.is_empty() && jitters.len() != scales.len() {
+            return Err(bad(
+                "optimizer.state_beam_cell_jitters",
+                &format!("{} jitters", jitters.len()),
+                &format!(
+                    "expected one jitter seed per entry of optimizer.state_beam_cell_scales ({})",
+                    scales.len()
+                ),
+            ));
+        }
+        let chains = o.ils_chains.max(1);
+        if !(o.race_fraction >= 0.0 && o.race_fraction * chains as f64 <= 1.0) {
+            return Err(bad(
+                "optimizer.race_fraction",
+                &o.race_fraction,
+                &format!("expected a share in [0, 1/ils_chains] = [0, 1/{chains}] (0: off)"),
+            ));
+        }
         // The portfolio's first phase gives every start, random start and CMA-ES run at least
         // one evaluation, whatever the budget: more runs than the smallest budget overran it
         // (`random:100000` under 300 evaluations made 100 021), `cma_runs = 1000000` ran on
@@ -1073,7 +1092,9 @@ impl Scenario {
                     state_beam: self.state_beam(),
                     state_beam_scales: o.state_beam_cell_scales.clone(),
                     state_beam_horizons: self.state_beam_horizons(),
+                    state_beam_jitters: o.state_beam_cell_jitters.clone(),
                     basin_stall: o.basin_stall_fraction,
+                    race_fraction: o.race_fraction,
                     ..optim::Portfolio::default()
                 };
                 let st: Vec<optim::Start> = starts
@@ -1234,7 +1255,8 @@ pub struct Quality {
     /// Runs whose best cost is within 1 % of the row's best.
     pub runs_within_1pct: usize,
     /// Portfolio: the final polish evaluated every single and pair move of ±1, ±2 lattice
-    /// steps without improvement (a lattice local optimum); `None` for the other methods.
+    /// steps and every single order moved to any other value without improvement (a lattice
+    /// local optimum); `None` for the other methods.
     pub certified: Option<bool>,
     /// Method of the run that found the point the polish started from.
     pub best_method: String,

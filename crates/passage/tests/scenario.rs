@@ -210,6 +210,21 @@ fn bad_scenarios_name_file_field_and_value() {
             "optimizer.state_beam_turns_s[1] = NaN: expected a horizon in [0, 1800] s (0: rank by the partial cost)",
         ),
         (
+            good.replace(
+                "[optimizer]",
+                "[optimizer]\nstate_beam_cell_scales = [5.0, 1.0]\nstate_beam_cell_jitters = [0, 1, 2]",
+            ),
+            "optimizer.state_beam_cell_jitters = 3 jitters: expected one jitter seed per entry of optimizer.state_beam_cell_scales (2)",
+        ),
+        (
+            good.replace("[optimizer]", "[optimizer]\nils_chains = 3\nrace_fraction = 0.5"),
+            "optimizer.race_fraction = 0.5: expected a share in [0, 1/ils_chains] = [0, 1/3] (0: off)",
+        ),
+        (
+            good.replace("[optimizer]", "[optimizer]\nrace_fraction = -0.1"),
+            "optimizer.race_fraction = -0.1: expected a share in [0, 1/ils_chains] = [0, 1/1] (0: off)",
+        ),
+        (
             good.replace("[optimizer]", "[optimizer]\nstate_beam_turn_s = -60"),
             "optimizer.state_beam_turn_s = -60: expected a horizon in [0, 1800] s (0: rank by the partial cost)",
         ),
