@@ -1065,10 +1065,12 @@ pub struct Portfolio {
     /// order) goes on alone with the rest. In `[0, 1/ils_chains]`. Default `0`.
     pub race_fraction: f64,
     /// **Basin switching** (0: off), as a fraction of the phase-2 budget in `[0, 1]`: a chain
-    /// that finds no better point for that many evaluations gives its basin up, and a new
-    /// chain starts from the next best distinct phase-0/1 point (a beam's, another state
-    /// beam's, a Hooke–Jeeves run's) with what is left of the phase-2 budget, as long as that
-    /// is at least as many evaluations (otherwise the last chain goes on). Default `0`.
+    /// that finds no better point for that many evaluations gives its basin up, and the best
+    /// chain that lost the race or a halving round (and had not given up) goes on, or, when
+    /// none is left, a new chain starts from the next best distinct phase-0/1 point (a
+    /// beam's, another state beam's, a Hooke–Jeeves run's), with what is left of the phase-2
+    /// budget, as long as that is at least as many evaluations (otherwise the last chain goes
+    /// on). Default `0`.
     pub basin_stall: f64,
     /// Fraction of the budget (less the polish reserve) given to phase 1, in `[0, 1]`.
     /// Default `0.1`.
@@ -1589,11 +1591,29 @@ impl Portfolio {
         // a new chain from the next best distinct point not yet chained.
         let mut winner = alive.first().copied();
         if stall > 0 {
+            // The chains that lost the race or a halving round (and had not given up), best
+            // first: each has spent at least a leg in its basin, so when the leader gives its
+            // basin up the best of them goes on before a chain opens a new one.
+            let mut losers: Vec<usize> = (0..chains.len())
+                .filter(|c| !alive.contains(c) && !chains[*c].gave_up)
+                .collect();
+            losers.sort_by(|&a, &b| chains[a].fb.total_cmp(&chains[b].fb).then(a.cmp(&b)));
             let mut last = winner;
             while let Some(c) = last {
                 let left = left2.saturating_sub(spent2);
                 if !chains[c].gave_up {
                     break;
+                }
+                if left >= stall && !losers.is_empty() {
+                    let k = losers.remove(0);
+                    let ch = &mut chains[k];
+                    // A fresh allowance of `left` (nothing of its last leg carries over).
+                    ch.ev.max_evals = ch.ev.evals;
+                    ch.best_at = ch.ev.evals;
+                    self.advance_chain(ch, grid, left);
+                    spent2 = chains.iter().map(|c| c.ev.evals).sum();
+                    last = Some(k);
+                    continue;
                 }
                 let next = order.iter().copied().find(|&i| {
                     out1[i].run.f.is_finite()
@@ -1961,6 +1981,17 @@ mod tests {
             let chains_run = r1.runs.iter().filter(|r| r.method == "ils").count();
             if stall == 0.0 {
                 assert_eq!(chains_run, chains);
+            } else if race > 0.0 {
+                // The leader gives its basin up to the best race loser, which goes on beyond
+                // its leg.
+                let evals: Vec<usize> = r1
+                    .runs
+                    .iter()
+                    .filter(|r| r.method == "ils")
+                    .map(|r| r.evaluations)
+                    .collect();
+                let leg = evals.iter().min().copied().unwrap_or(0);
+                assert!(evals.iter().filter(|&&e| e > leg).count() >= 2, "{evals:?}");
             } else {
                 // A chain that stalls gives its basin up to a chain from the next point.
                 assert!(chains_run > chains, "{:?}", r1.runs);

@@ -168,10 +168,10 @@ pub struct OptimizerSection {
     #[serde(default)]
     pub state_beam_fraction: f64,
     /// Portfolio: the state beam's cell sizes as a multiple of the passage's
-    /// (`passage::objective::STATE_CELLS`), in `(0, 1000]`. Default 1.
+    /// (`passage::objective::STATE_CELLS`), in `[0.001, 1000]`. Default 1.
     #[serde(default = "default_cell_scale")]
     pub state_beam_cell_scale: f64,
-    /// Portfolio: a **DP ensemble**, one state beam per cell scale (each in `(0, 1000]`, at
+    /// Portfolio: a **DP ensemble**, one state beam per cell scale (each in `[0.001, 1000]`, at
     /// most 16), splitting the state-beam share evenly; every answer is a chain candidate.
     /// Which basin a state beam ends in depends on its cell grid, so several grids are several
     /// draws. Empty (default): one state beam at `state_beam_cell_scale`.

@@ -464,11 +464,14 @@ impl Scenario {
                 ),
             ));
         }
-        if !(o.state_beam_cell_scale > 0.0 && o.state_beam_cell_scale <= 1000.0) {
+        // From 0.001: the cell keys are `floor(v / (cell · scale))` as i64, and a scale near
+        // 1e-300 saturated them (every cell of one sign became one).
+        let scale_ok = |s: f64| (0.001..=1000.0).contains(&s);
+        if !scale_ok(o.state_beam_cell_scale) {
             return Err(bad(
                 "optimizer.state_beam_cell_scale",
                 &o.state_beam_cell_scale,
-                "expected a factor in (0, 1000]",
+                "expected a factor in [0.001, 1000]",
             ));
         }
         if o.state_beam_cell_scales.len() > 16 {
@@ -482,12 +485,12 @@ impl Scenario {
             .state_beam_cell_scales
             .iter()
             .enumerate()
-            .find(|(_, v)| !(**v > 0.0 && **v <= 1000.0))
+            .find(|(_, v)| !scale_ok(**v))
         {
             return Err(bad(
                 &format!("optimizer.state_beam_cell_scales[{i}]"),
                 v,
-                "expected a factor in (0, 1000]",
+                "expected a factor in [0.001, 1000]",
             ));
         }
         if !(0.0..=1.0).contains(&o.basin_stall_fraction) {

@@ -182,7 +182,14 @@ fn bad_scenarios_name_file_field_and_value() {
                 "[optimizer]",
                 "[optimizer]\nstate_beam_cell_scales = [3.0, -1.0]",
             ),
-            "optimizer.state_beam_cell_scales[1] = -1: expected a factor in (0, 1000]",
+            "optimizer.state_beam_cell_scales[1] = -1: expected a factor in [0.001, 1000]",
+        ),
+        (
+            good.replace(
+                "[optimizer]",
+                "[optimizer]\nstate_beam_cell_scales = [3.0, 1e-300]",
+            ),
+            "optimizer.state_beam_cell_scales[1] = 1e-300: expected a factor in [0.001, 1000]",
         ),
         (
             good.replace(
