@@ -155,7 +155,8 @@ pub struct OptimizerSection {
     #[serde(default = "default_cma_runs")]
     pub cma_runs: usize,
     /// Portfolio: iterated-local-search chains. Default 1 (one long chain beat two or four
-    /// shorter ones on the Bosporus matrix).
+    /// shorter ones by successive halving on the Bosporus matrix; with the ten-state-beam
+    /// ensemble, `scenarios/bosporus.toml` races three, `race_fraction`).
     #[serde(default = "default_ils_chains")]
     pub ils_chains: usize,
     /// Portfolio: share of the budget (less the polish reserve) for the beam searches over the
