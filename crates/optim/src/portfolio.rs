@@ -1240,29 +1240,27 @@ impl Portfolio {
                 "every cell scale must be finite and > 0",
             ));
         }
-        if !self.state_beam_horizons.is_empty()
-            && self.state_beam_horizons.len() != self.state_beam_scales.len()
-        {
-            return Err(Error::invalid(
+        // The members' lists: empty, or one entry per cell scale.
+        let scales = self.state_beam_scales.len();
+        for (field, len, what) in [
+            (
                 "state_beam_horizons",
-                format!("{} horizons", self.state_beam_horizons.len()),
-                format!(
-                    "needs one per cell scale of state_beam_scales ({})",
-                    self.state_beam_scales.len()
-                ),
-            ));
-        }
-        if !self.state_beam_jitters.is_empty()
-            && self.state_beam_jitters.len() != self.state_beam_scales.len()
-        {
-            return Err(Error::invalid(
+                self.state_beam_horizons.len(),
+                "horizons",
+            ),
+            (
                 "state_beam_jitters",
-                format!("{} jitters", self.state_beam_jitters.len()),
-                format!(
-                    "needs one per cell scale of state_beam_scales ({})",
-                    self.state_beam_scales.len()
-                ),
-            ));
+                self.state_beam_jitters.len(),
+                "jitters",
+            ),
+        ] {
+            if len != 0 && len != scales {
+                return Err(Error::invalid(
+                    field,
+                    format!("{len} {what}"),
+                    format!("needs one per cell scale of state_beam_scales ({scales})"),
+                ));
+            }
         }
         if let Some(h) = self
             .state_beam_horizons

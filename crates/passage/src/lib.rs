@@ -510,17 +510,22 @@ impl Scenario {
                 turn_range,
             ));
         }
-        let (turns, scales) = (&o.state_beam_turns_s, &o.state_beam_cell_scales);
-        if !turns.is_empty() && turns.len() != scales.len() {
-            return Err(bad(
-                "optimizer.state_beam_turns_s",
-                &format!("{} horizons", turns.len()),
+        // The ensemble's per-member lists: empty, or one entry per cell scale.
+        let scales = o.state_beam_cell_scales.len();
+        let one_per_scale = |field: &str, len: usize, what: &str| {
+            if len == 0 || len == scales {
+                return Ok(());
+            }
+            Err(bad(
+                &format!("optimizer.{field}"),
+                &format!("{len} {what}s"),
                 &format!(
-                    "expected one horizon per entry of optimizer.state_beam_cell_scales ({})",
-                    scales.len()
+                    "expected one {what} per entry of optimizer.state_beam_cell_scales ({scales})"
                 ),
-            ));
-        }
+            ))
+        };
+        let turns = &o.state_beam_turns_s;
+        one_per_scale("state_beam_turns_s", turns.len(), "horizon")?;
         if let Some((i, v)) = turns.iter().enumerate().find(|(_, v)| !turn_ok(v)) {
             return Err(bad(
                 &format!("optimizer.state_beam_turns_s[{i}]"),
@@ -528,17 +533,11 @@ impl Scenario {
                 turn_range,
             ));
         }
-        let jitters = &o.state_beam_cell_jitters;
-        if !jitters.is_empty() && jitters.len() != scales.len() {
-            return Err(bad(
-                "optimizer.state_beam_cell_jitters",
-                &format!("{} jitters", jitters.len()),
-                &format!(
-                    "expected one jitter seed per entry of optimizer.state_beam_cell_scales ({})",
-                    scales.len()
-                ),
-            ));
-        }
+        one_per_scale(
+            "state_beam_cell_jitters",
+            o.state_beam_cell_jitters.len(),
+            "jitter seed",
+        )?;
         let chains = o.ils_chains.max(1);
         if !(o.race_fraction >= 0.0 && o.race_fraction * chains as f64 <= 1.0) {
             return Err(bad(

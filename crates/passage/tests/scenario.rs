@@ -221,7 +221,7 @@ fn bad_scenarios_name_file_field_and_value() {
                 "[optimizer]",
                 "[optimizer]\nstate_beam_cell_scales = [5.0, 1.0]\nstate_beam_cell_jitters = [0, 1, 2]",
             ),
-            "optimizer.state_beam_cell_jitters = 3 jitters: expected one jitter seed per entry of optimizer.state_beam_cell_scales (2)",
+            "optimizer.state_beam_cell_jitters = 3 jitter seeds: expected one jitter seed per entry of optimizer.state_beam_cell_scales (2)",
         ),
         (
             good.replace("[optimizer]", "[optimizer]\nils_chains = 3\nrace_fraction = 0.5"),
