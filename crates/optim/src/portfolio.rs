@@ -1586,7 +1586,8 @@ impl Portfolio {
             alive.sort_unstable();
         }
         // Basin switching: while the last chain gave its basin up and enough budget is left,
-        // a new chain from the next best distinct point not yet chained.
+        // the best loser of the race (or of the halving rounds) goes on, or when none is
+        // left a new chain from the next best distinct point not yet chained.
         let mut winner = alive.first().copied();
         if stall > 0 {
             // The chains that lost the race or a halving round (and had not given up), best
