@@ -31,7 +31,7 @@ pub const POLISH_WIDE_MAX: i64 = 64;
 /// each variable with at most [`POLISH_WIDE_MAX`] values (at most; fewer near a bound).
 pub fn polish_wide_singles(grid: &Grid) -> usize {
     (0..grid.dim())
-        .map(|i| grid.hi[i] - grid.lo[i] + 1)
+        .map(|i| grid.span(i))
         .filter(|&v| v <= POLISH_WIDE_MAX)
         .map(|v| v.saturating_sub(5) as usize)
         .sum()
@@ -172,7 +172,7 @@ where
                 }
             } else if batch == 1 {
                 for i in 0..n {
-                    if grid.hi[i] - grid.lo[i] + 1 > POLISH_WIDE_MAX {
+                    if grid.span(i) > POLISH_WIDE_MAX {
                         continue;
                     }
                     for v in grid.lo[i]..=grid.hi[i] {
