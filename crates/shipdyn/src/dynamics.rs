@@ -25,7 +25,10 @@
 //!
 //! *Wind and waves* add [`crate::forces::wind`] and [`crate::forces::waves`] forces; each is
 //! skipped when its speed or height is zero, so a zero environment reproduces calm water bit
-//! for bit.
+//! for bit. Their directions off the bow are formed from the (sin, cos) of the heading and of
+//! the direction they come from ([`crate::fastmath::rel_sin_cos`]), not by a sine of the
+//! angle difference: the heading's are at hand, and the direction's change only with the
+//! conditions.
 
 use crate::environment::Conditions;
 use crate::forces::{Forces, Motion, PropellerState};
@@ -67,36 +70,67 @@ pub fn forces(
     vel: BodyVelocity,
     act: &Actuators,
 ) -> ForceBreakdown {
-    forces_with(ship, cond, psi, || psi.sin_cos(), vel, act)
+    forces_with(ship, cond, || psi.sin_cos(), &mut Fresh, vel, act)
 }
 
-/// [`forces`] with (sin ψ, cos ψ) from `sin_cos_psi`, called only when a force needs it (the
-/// wind, for the ship's velocity over ground): the right-hand side passes the values it
-/// computes anyway for the kinematics.
+/// Where the right-hand side finds (sin, cos) of the directions the wind and the waves come
+/// from: computed afresh ([`Fresh`]) or remembered per trajectory by the angle's bits
+/// ([`crate::integrate::StepMemo`]); both give `from.sin_cos()` bit for bit.
+pub(crate) trait FromTrig {
+    /// (sin, cos) of the direction the wind comes from.
+    fn wind_from(&mut self, from: f64) -> (f64, f64);
+    /// (sin, cos) of the direction the waves come from.
+    fn wave_from(&mut self, from: f64) -> (f64, f64);
+}
+
+/// [`FromTrig`] without memory.
+pub(crate) struct Fresh;
+
+impl FromTrig for Fresh {
+    #[inline]
+    fn wind_from(&mut self, from: f64) -> (f64, f64) {
+        from.sin_cos()
+    }
+    #[inline]
+    fn wave_from(&mut self, from: f64) -> (f64, f64) {
+        from.sin_cos()
+    }
+}
+
+/// [`forces`] with (sin ψ, cos ψ) from `sin_cos_psi`, called only when a force needs it (wind
+/// and waves, for their directions off the bow and the ship's velocity over ground): the
+/// right-hand side passes the values it computes anyway for the kinematics. The directions
+/// the wind and waves come from are fixed in the earth frame; their (sin, cos) come from
+/// `dirs`, and the angle off the bow from [`crate::fastmath::rel_sin_cos`].
 #[inline]
 fn forces_with(
     ship: &Ship,
     cond: &Conditions,
-    psi: f64,
     sin_cos_psi: impl FnOnce() -> (f64, f64),
+    dirs: &mut impl FromTrig,
     vel: BodyVelocity,
     act: &Actuators,
 ) -> ForceBreakdown {
     let m = Motion::from_velocity(vel, ship.particulars.lpp);
     let (hull, prop_state, rudder) = ship.forces_motion(&m, act);
+    let windy = cond.wind_speed > 0.0 && ship.wind.is_some();
+    let wavy = cond.wave_height > 0.0;
+    let (s, c) = if windy || wavy {
+        sin_cos_psi()
+    } else {
+        (0.0, 1.0)
+    };
     let mut wind = Forces::default();
-    if cond.wind_speed > 0.0 {
-        if let Some(w) = &ship.wind {
-            // Ship velocity over ground in body axes = relative + current.
-            let (s, c) = sin_cos_psi();
-            let cx = cond.current_north * c + cond.current_east * s;
-            let cy = -cond.current_north * s + cond.current_east * c;
-            wind = w.forces(cond.wind_speed, cond.wind_from, psi, vel.u + cx, vel.v + cy);
-        }
+    if let (true, Some(w)) = (windy, &ship.wind) {
+        // Ship velocity over ground in body axes = relative + current.
+        let cx = cond.current_north * c + cond.current_east * s;
+        let cy = -cond.current_north * s + cond.current_east * c;
+        let rel = crate::fastmath::rel_sin_cos(dirs.wind_from(cond.wind_from), (s, c));
+        wind = w.forces_rel(cond.wind_speed, rel, vel.u + cx, vel.v + cy);
     }
-    let waves = if cond.wave_height > 0.0 {
-        ship.waves
-            .forces(cond.wave_height, cond.wave_from, psi, m.speed)
+    let waves = if wavy {
+        let rel = crate::fastmath::rel_sin_cos(dirs.wave_from(cond.wave_from), (s, c));
+        ship.waves.forces_rel(cond.wave_height, rel, m.speed)
     } else {
         Forces::default()
     };
@@ -155,23 +189,24 @@ pub fn derivatives_and_propeller(
     vel: BodyVelocity,
     act: &Actuators,
 ) -> (StateDot, PropellerState) {
-    derivatives_sin_cos(ship, cond, psi, psi.sin_cos(), vel, act)
+    derivatives_sin_cos(ship, cond, psi.sin_cos(), &mut Fresh, vel, act)
 }
 
-/// [`derivatives_and_propeller`] with (sin ψ, cos ψ) given: `sin_cos_psi` must be
+/// [`derivatives_and_propeller`] with (sin ψ, cos ψ) given: `sin_cos_psi` must be the heading's
 /// `psi.sin_cos()` (an integrator that already has it, [`crate::integrate::StepMemo`], saves
-/// the call; the result is then bit for bit the same).
+/// the call; the result is then bit for bit the same), and the wind's and waves' directions'
+/// (sin, cos) from `dirs`.
 #[inline]
 pub(crate) fn derivatives_sin_cos(
     ship: &Ship,
     cond: &Conditions,
-    psi: f64,
     sin_cos_psi: (f64, f64),
+    dirs: &mut impl FromTrig,
     vel: BodyVelocity,
     act: &Actuators,
 ) -> (StateDot, PropellerState) {
     let (s, c) = sin_cos_psi;
-    let all = forces_with(ship, cond, psi, || (s, c), vel, act);
+    let all = forces_with(ship, cond, || (s, c), dirs, vel, act);
     let f = all.total();
     let BodyVelocity { u, v, r } = vel;
     let (mut du, mut dv, dr) = accelerations(ship, vel, f);

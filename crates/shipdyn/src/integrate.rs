@@ -6,7 +6,7 @@
 //! a step (a kink in its time history) the step is split at that instant, so that the scheme
 //! keeps its fourth order (see the convergence test).
 
-use crate::dynamics::{derivatives, derivatives_sin_cos};
+use crate::dynamics::{derivatives, derivatives_sin_cos, FromTrig};
 use crate::environment::Environment;
 use crate::ship::Ship;
 use crate::state::{Actuators, BodyVelocity, Orders, ShipState, StateDot};
@@ -110,6 +110,9 @@ pub(crate) fn actuator_kinks(
 /// first stage of a step evaluates the right-hand side at the state the caller has just
 /// looked at, e.g. for its centre of gravity: [`StepMemo::sin_cos_psi`]).
 ///
+/// It also holds sin and cos of the directions the wind and the waves come from, which
+/// every stage needs and which change only with the conditions (never, in a uniform field).
+///
 /// Every entry is keyed by the bits of its angle and only replaces a call that would have
 /// been made with exactly those bits, so [`step_memo`] is [`step`] bit for bit whatever the
 /// memo holds (a fresh one, or one from another trajectory).
@@ -117,6 +120,39 @@ pub(crate) fn actuator_kinks(
 pub struct StepMemo {
     act: Option<Actuators>,
     psi: Option<(u64, f64, f64)>,
+    dirs: DirMemo,
+}
+
+/// sin and cos of the last wind and wave directions asked for, by the angle's bits.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct DirMemo {
+    wind: Option<(u64, f64, f64)>,
+    wave: Option<(u64, f64, f64)>,
+}
+
+/// `angle.sin_cos()` from `entry` when it holds `angle`'s bits, else computed and remembered.
+#[inline]
+fn sin_cos_memo(entry: &mut Option<(u64, f64, f64)>, angle: f64) -> (f64, f64) {
+    let bits = angle.to_bits();
+    match *entry {
+        Some((b, s, c)) if b == bits => (s, c),
+        _ => {
+            let (s, c) = angle.sin_cos();
+            *entry = Some((bits, s, c));
+            (s, c)
+        }
+    }
+}
+
+impl FromTrig for DirMemo {
+    #[inline]
+    fn wind_from(&mut self, from: f64) -> (f64, f64) {
+        sin_cos_memo(&mut self.wind, from)
+    }
+    #[inline]
+    fn wave_from(&mut self, from: f64) -> (f64, f64) {
+        sin_cos_memo(&mut self.wave, from)
+    }
 }
 
 impl StepMemo {
@@ -124,15 +160,7 @@ impl StepMemo {
     /// (then remembered for the next step's first stage).
     #[inline]
     pub fn sin_cos_psi(&mut self, psi: f64) -> (f64, f64) {
-        let bits = psi.to_bits();
-        match self.psi {
-            Some((b, s, c)) if b == bits => (s, c),
-            _ => {
-                let (s, c) = psi.sin_cos();
-                self.psi = Some((bits, s, c));
-                (s, c)
-            }
-        }
+        sin_cos_memo(&mut self.psi, psi)
     }
 
     /// The actuators at (`delta`, `n`), reusing the remembered sin δ and cos δ when the angle
@@ -146,21 +174,11 @@ impl StepMemo {
     }
 }
 
+/// The right-hand side at `s` advanced by `h` along `d`, with the heading's (sin, cos) from
+/// `sin_cos` (which must be `f64::sin_cos` or give its bits) and the wind's and waves'
+/// directions' from `dirs`.
 #[inline]
-fn rhs<E: Environment + ?Sized>(
-    ship: &Ship,
-    env: &E,
-    s: &ShipState,
-    d: &StateDot,
-    h: f64,
-    act: &Actuators,
-) -> StateDot {
-    rhs_with(ship, env, s, d, h, act, f64::sin_cos)
-}
-
-/// [`rhs`] with the heading's (sin, cos) from `sin_cos` (which must be `f64::sin_cos` or give
-/// its bits).
-#[inline]
+#[allow(clippy::too_many_arguments)]
 fn rhs_with<E: Environment + ?Sized>(
     ship: &Ship,
     env: &E,
@@ -169,6 +187,7 @@ fn rhs_with<E: Environment + ?Sized>(
     h: f64,
     act: &Actuators,
     sin_cos: impl FnOnce(f64) -> (f64, f64),
+    dirs: &mut impl FromTrig,
 ) -> StateDot {
     let t = s.t + h;
     let x = s.x + h * d.x;
@@ -179,7 +198,7 @@ fn rhs_with<E: Environment + ?Sized>(
     }
     let vel = BodyVelocity::new(s.u + h * d.u, s.v + h * d.v, s.r + h * d.r);
     let psi = s.psi + h * d.psi;
-    derivatives_sin_cos(ship, &cond, psi, sin_cos(psi), vel, act).0
+    derivatives_sin_cos(ship, &cond, sin_cos(psi), dirs, vel, act).0
 }
 
 /// One RK4 step of length `dt` with the actuators in closed form and no kink inside; the first
@@ -198,10 +217,21 @@ fn rk4_smooth<E: Environment + ?Sized>(
     let zero = StateDot::default();
     let ((a0, ah, a1), d1, n1) = actuators_at_from(ship, s, rudder_cmd, n_cmd, dt, memo);
     memo.act = Some(a1);
-    let k1 = rhs_with(ship, env, s, &zero, 0.0, &a0, |psi| memo.sin_cos_psi(psi));
-    let k2 = rhs(ship, env, s, &k1, 0.5 * dt, &ah);
-    let k3 = rhs(ship, env, s, &k2, 0.5 * dt, &ah);
-    let k4 = rhs(ship, env, s, &k3, dt, &a1);
+    let last_psi = &mut memo.psi;
+    let dirs = &mut memo.dirs;
+    let k1 = rhs_with(
+        ship,
+        env,
+        s,
+        &zero,
+        0.0,
+        &a0,
+        |p| sin_cos_memo(last_psi, p),
+        dirs,
+    );
+    let k2 = rhs_with(ship, env, s, &k1, 0.5 * dt, &ah, f64::sin_cos, dirs);
+    let k3 = rhs_with(ship, env, s, &k2, 0.5 * dt, &ah, f64::sin_cos, dirs);
+    let k4 = rhs_with(ship, env, s, &k3, dt, &a1, f64::sin_cos, dirs);
     let w = dt / 6.0;
     ShipState {
         t: s.t + dt,

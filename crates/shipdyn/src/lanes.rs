@@ -24,6 +24,7 @@
 
 use crate::dynamics::derivatives;
 use crate::environment::{Conditions, Environment};
+use crate::fastmath::rel_sin_cos;
 use crate::forces::mmg::{MmgHull, MmgPropeller, MmgRudder};
 use crate::forces::{Forces, R_PRIME_MAX};
 use crate::integrate::{actuator_kinks, actuators_at, saturate_rudder, step};
@@ -155,7 +156,6 @@ fn mmg_forces<const N: usize>(
     ship: &Ship,
     (hull, prop, rud): (&MmgHull, &MmgPropeller, &MmgRudder),
     cond: &[Conditions; N],
-    psi: &L<N>,
     sc: &(L<N>, L<N>),
     u: &L<N>,
     v: &L<N>,
@@ -304,18 +304,19 @@ fn mmg_forces<const N: usize>(
     // Wind and waves: the scalar models, lane by lane, where they act.
     for i in 0..N {
         let cd = &cond[i];
+        let (s, c) = (sc.0[i], sc.1[i]);
         let mut wind = Forces::default();
         if cd.wind_speed > 0.0 {
             if let Some(w) = &ship.wind {
-                let (s, c) = (sc.0[i], sc.1[i]);
                 let cx = cd.current_north * c + cd.current_east * s;
                 let cy = -cd.current_north * s + cd.current_east * c;
-                wind = w.forces(cd.wind_speed, cd.wind_from, psi[i], u[i] + cx, v[i] + cy);
+                let rel = rel_sin_cos(cd.wind_from.sin_cos(), (s, c));
+                wind = w.forces_rel(cd.wind_speed, rel, u[i] + cx, v[i] + cy);
             }
         }
         let waves = if cd.wave_height > 0.0 {
-            ship.waves
-                .forces(cd.wave_height, cd.wave_from, psi[i], speed[i])
+            let rel = rel_sin_cos(cd.wave_from.sin_cos(), (s, c));
+            ship.waves.forces_rel(cd.wave_height, rel, speed[i])
         } else {
             Forces::default()
         };
@@ -354,7 +355,7 @@ fn derivatives_soa<const N: usize>(
     for i in 0..N {
         (sn[i], cs[i]) = psi[i].sin_cos();
     }
-    let (fx, fy, fnn) = mmg_forces(ship, models, cond, psi, &(sn, cs), u, v, r, act);
+    let (fx, fy, fnn) = mmg_forces(ship, models, cond, &(sn, cs), u, v, r, act);
     // dynamics::accelerations.
     let inr = &ship.inertia;
     let m = inr.mass;

@@ -190,21 +190,32 @@ impl WaveParams {
     /// \[rad\] and speed through the water `speed` \[m/s\].
     #[inline]
     pub fn forces(&self, hs: f64, from: f64, psi: f64, speed: f64) -> Forces {
+        self.forces_rel(
+            hs,
+            crate::fastmath::rel_sin_cos(from.sin_cos(), psi.sin_cos()),
+            speed,
+        )
+    }
+
+    /// [`WaveParams::forces`] with the waves' direction off the bow given as
+    /// (sin, cos)(from − ψ) (see [`crate::forces::wind::WindAreas::forces_rel`]). The waves
+    /// travel toward β = from + π − ψ, so sin β = −sin(from − ψ) and cos β = −cos(from − ψ),
+    /// and Sasaki's χ = from − ψ needs no call either.
+    #[inline]
+    pub fn forces_rel(&self, hs: f64, rel_sin_cos: (f64, f64), speed: f64) -> Forces {
         if hs <= 0.0 {
             return Forces::default();
         }
         let f = self.draught_factor(hs);
         let rg = self.rho * G * hs * hs * f;
-        // Direction of travel of the waves relative to the bow.
-        let beta = from + std::f64::consts::PI - psi;
-        let (sb, cb) = beta.sin_cos();
+        // Direction of travel of the waves relative to the bow, β = from + π − ψ.
+        let (sb, cb) = (-rel_sin_cos.0, -rel_sin_cos.1);
         let y = 0.0388 * rg * self.lwl * sb;
         let n = -0.125 * rg * self.lwl * self.draft * cb * sb - 0.03 * y * self.lwl;
         let x = match self.surge {
             WaveSurge::Ankudinov => 0.0388 * rg * self.beam * self.cb * cb,
             WaveSurge::Sasaki => {
-                let chi = from - psi;
-                -self.added_resistance_head(speed, hs) * 0.5 * (1.0 + chi.cos())
+                -self.added_resistance_head(speed, hs) * 0.5 * (1.0 + rel_sin_cos.1)
             }
         };
         Forces { x, y, n }

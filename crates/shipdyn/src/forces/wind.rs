@@ -468,16 +468,30 @@ impl WindAreas {
     /// `psi` \[rad\] and ship velocity over ground in body axes (`ug`, `vg`) \[m/s\].
     #[inline]
     pub fn forces(&self, speed: f64, from: f64, psi: f64, ug: f64, vg: f64) -> Forces {
+        self.forces_rel(
+            speed,
+            crate::fastmath::rel_sin_cos(from.sin_cos(), psi.sin_cos()),
+            ug,
+            vg,
+        )
+    }
+
+    /// [`WindAreas::forces`] with the wind's direction off the bow given as
+    /// (sin, cos)(from − ψ) = [`crate::fastmath::rel_sin_cos`] of (sin, cos) of `from` and of
+    /// ψ: the right-hand side has ψ's and remembers `from`'s across steps, so the wind costs
+    /// no trigonometric call per evaluation. The apparent-wind angle is
+    /// [`crate::fastmath::atan2_circle`] (a wind from abaft puts it in the left half-plane).
+    #[inline]
+    pub fn forces_rel(&self, speed: f64, rel_sin_cos: (f64, f64), ug: f64, vg: f64) -> Forces {
         // True wind velocity (toward) in body axes, then apparent = true − ship.
-        let rel = from - psi;
-        let (s, c) = rel.sin_cos();
+        let (s, c) = rel_sin_cos;
         let ax = -speed * c - ug;
         let ay = -speed * s - vg;
         let q = 0.5 * self.rho_air * (ax * ax + ay * ay);
         if q == 0.0 {
             return Forces::default();
         }
-        let gamma = (-ay).atan2(-ax);
+        let gamma = crate::fastmath::atan2_circle(-ay, -ax);
         let [cx, cy, cn] = self.coefficients(gamma.abs());
         let sg = if gamma >= 0.0 { 1.0 } else { -1.0 };
         Forces {
