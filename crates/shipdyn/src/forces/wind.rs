@@ -504,6 +504,44 @@ impl WindAreas {
 
 #[cfg(test)]
 mod tests {
+    /// The wind force through the subtraction formulas and the whole-circle atan2 against
+    /// the direct form, (from − ψ).sin_cos() and `f64::atan2`, for every ship with wind
+    /// areas (Isherwood and Fujiwara) over winds from every side, headings round the circle
+    /// and ship velocities ahead and astern: the same to 1e-12 of the force's scale.
+    #[test]
+    fn forces_match_the_direct_angle_form() {
+        for name in ["kvlcc2", "container300"] {
+            let ship = crate::Ship::load(name, "full").unwrap();
+            let w = ship.wind.as_ref().unwrap();
+            let mut worst: f64 = 0.0;
+            for i in 0..72 {
+                let from = (i as f64 * 5.0 + 0.3).to_radians();
+                for j in 0..36 {
+                    let psi = (j as f64 * 10.0 - 175.0).to_radians();
+                    for (speed, ug, vg) in [(20.0, 5.0, 0.3), (8.0, 7.5, -0.8), (15.0, -1.0, 0.0)] {
+                        let got = w.forces(speed, from, psi, ug, vg);
+                        let (s, c) = (from - psi).sin_cos();
+                        let (ax, ay) = (-speed * c - ug, -speed * s - vg);
+                        let q = 0.5 * w.rho_air * (ax * ax + ay * ay);
+                        let gamma = (-ay).atan2(-ax);
+                        let [cx, cy, cn] = w.coefficients(gamma.abs());
+                        let sg = if gamma >= 0.0 { 1.0 } else { -1.0 };
+                        let scale = q * w.lateral_area * w.loa;
+                        let want = [
+                            q * w.frontal_area * cx,
+                            -sg * q * w.lateral_area * cy,
+                            -sg * scale * cn,
+                        ];
+                        for (g, e) in [got.x, got.y, got.n].iter().zip(want) {
+                            worst = worst.max((g - e).abs() / scale);
+                        }
+                    }
+                }
+            }
+            assert!(worst < 1e-12, "{name}: {worst:e}");
+        }
+    }
+
     /// The table index of [`super::WindAreas::coefficients`] by cast is the floor's on every
     /// input the clamp lets through (a sweep over [0, 18] at 1/64 degree steps, the ends,
     /// the values either side of each table point, and NaN).
