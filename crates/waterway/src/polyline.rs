@@ -219,7 +219,10 @@ impl Polyline {
         let seg = &self.segs[i];
         let foot = seg.at(t);
         let r = p - foot;
-        let dist = r.norm();
+        // √(x² + y²), not `hypot`: distances in metres can neither overflow nor underflow,
+        // and this runs at every step of every passage evaluation (glibc's `hypot` was 3.4 %
+        // of the Bosporus matrix's time; the two differ by at most an ulp).
+        let dist = r.norm2().sqrt();
         let normal = if t == 0.0 && i > 0 {
             // At interior vertex i: bisector of the normals of segments i-1, i.
             let n1 = self.segs[i - 1].d * (1.0 / self.segs[i - 1].len);
