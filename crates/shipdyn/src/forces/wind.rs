@@ -505,13 +505,30 @@ impl WindAreas {
 #[cfg(test)]
 mod tests {
     /// The wind force through the subtraction formulas and the whole-circle atan2 against
-    /// the direct form, (from − ψ).sin_cos() and `f64::atan2`, for every ship with wind
-    /// areas (Isherwood and Fujiwara) over winds from every side, headings round the circle
+    /// the direct form, (from − ψ).sin_cos() and `f64::atan2`, for both built-in ships with
+    /// wind areas (Isherwood) and container300 with Fujiwara's coefficients (the assumed
+    /// areas of `tests/sources.rs`), over winds from every side, headings round the circle
     /// and ship velocities ahead and astern: the same to 1e-12 of the force's scale.
     #[test]
     fn forces_match_the_direct_angle_form() {
-        for name in ["kvlcc2", "container300"] {
-            let ship = crate::Ship::load(name, "full").unwrap();
+        let fujiwara = include_str!("../../../../ships/container300.toml").replace(
+            "[wind]\n",
+            "[wind]\nmodel = \"fujiwara\"\nsuperstructure_area_m2 = 5200.0\n\
+             centroid_from_bow_m = 153.0\ncentroid_height_m = 14.4\nbridge_height_m = 41.0\n",
+        );
+        let ships = [
+            crate::Ship::load("kvlcc2", "full").unwrap(),
+            crate::Ship::load("container300", "full").unwrap(),
+            crate::ShipFile::from_toml(&fujiwara, "container300 fujiwara")
+                .unwrap()
+                .build("full")
+                .unwrap(),
+        ];
+        assert!(ships[2].wind.as_ref().unwrap().fujiwara.is_some());
+        for (name, ship) in ["kvlcc2", "container300", "container300 fujiwara"]
+            .iter()
+            .zip(&ships)
+        {
             let w = ship.wind.as_ref().unwrap();
             let mut worst: f64 = 0.0;
             for i in 0..72 {
