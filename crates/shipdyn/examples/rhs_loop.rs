@@ -1,17 +1,19 @@
 //! Evaluates the right-hand side (or one RK4 step) N times, for `valgrind --tool=callgrind`
 //! instruction counts and a rough time:
-//! `cargo run --release -p shipdyn --example rhs_loop -- 1000000 [rhs|step|lanesK|steplanesK]
-//! [ship] [scale]`, K = 1, 2, 4, 8 or 16: `lanesK` evaluates the same right-hand sides K at a time
-//! through `shipdyn::lanes::derivatives_lanes` (N counts lane evaluations), `steplanesK` K RK4
-//! steps at a time through `step_lanes`; `turns` N turning circles one by one (rudder ±10…35°,
-//! 0.6…1.2 × the approach speed, dt = L/V/40, a fixed pseudo-random sample), `turnsK` the same
-//! K in lockstep through `manoeuvre::turning_circles_lanes`. Instructions per evaluation: run under callgrind at two
+//! `cargo run --release -p shipdyn --example rhs_loop -- 1000000
+//! [rhs|step|stepwx|lanesK|steplanesK] [ship] [scale]`, K = 1, 2, 4, 8 or 16: `stepwx` is
+//! `step` in wind, waves and a current (the Bosporus "moderate" condition); `lanesK`
+//! evaluates the same right-hand sides K at a time through `shipdyn::lanes::derivatives_lanes`
+//! (N counts lane evaluations), `steplanesK` K RK4 steps at a time through `step_lanes`;
+//! `turns` N turning circles one by one (rudder ±10…35°, 0.6…1.2 × the approach speed,
+//! dt = L/V/40, a fixed pseudo-random sample), `turnsK` the same K in lockstep through
+//! `manoeuvre::turning_circles_lanes`. Instructions per evaluation: run under callgrind at two
 //! N and divide the difference.
 use std::hint::black_box;
 
 use shipdyn::dynamics::derivatives;
-use shipdyn::environment::{Calm, Conditions};
-use shipdyn::integrate::step;
+use shipdyn::environment::{Calm, Conditions, Uniform};
+use shipdyn::integrate::{step, step_memo, StepMemo};
 use shipdyn::lanes::{derivatives_lanes, step_lanes};
 use shipdyn::{Actuators, BodyVelocity, Orders, Ship, ShipState};
 
@@ -47,6 +49,30 @@ fn main() -> Result<(), shipdyn::Error> {
             let dt = ship.l_over_v() / 40.0;
             for _ in 0..n_evals {
                 let next = step(black_box(&ship), &Calm, black_box(&s), &orders, dt);
+                acc += next.r;
+                s = ShipState { t: 0.0, ..next };
+            }
+        }
+        "stepwx" => {
+            // The same steady turn in the Bosporus "moderate" condition (wind 20 kn and waves
+            // 1 m from 225°, current 3 kn toward 180°), one memo carried along the trajectory
+            // as the passage objective does.
+            let wx = Uniform(Conditions::from_user_units(
+                3.0, 180.0, 20.0, 225.0, 1.0, 225.0,
+            )?);
+            let mut s = ShipState {
+                u: 0.8 * u0,
+                v: -0.1 * u0,
+                r: 0.3 * u0 / l,
+                delta: 0.61,
+                n,
+                ..Default::default()
+            };
+            let orders = Orders { rudder: 0.61, n };
+            let dt = ship.l_over_v() / 40.0;
+            let mut memo = StepMemo::default();
+            for _ in 0..n_evals {
+                let next = step_memo(black_box(&ship), &wx, black_box(&s), &orders, dt, &mut memo);
                 acc += next.r;
                 s = ShipState { t: 0.0, ..next };
             }
