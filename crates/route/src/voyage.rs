@@ -31,7 +31,7 @@ use shipdyn::units::{m_to_nm, s_to_h, wrap_pi};
 use shipdyn::Ship;
 use waterway::ocean::{radii, radii_from_sin, wrap_lon};
 use waterway::LatLon;
-use weather::{Cursor, WeatherField};
+use weather::{Cursor, Sample, WeatherField};
 
 /// Gains and limit of the track-keeping autopilot (seed eq. 17).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -165,18 +165,16 @@ struct Rates {
 /// The weather at `t` \[s since 1970\] and (`lat` \[rad\], `lon` \[deg\]), whose latitude
 /// has the sine and cosine `sin_cos_lat` (shared with the position rates).
 #[inline]
-fn conditions(
+fn sample(
     field: &mut Option<Cursor>,
     t: f64,
     lat: f64,
     lon: f64,
     sin_cos_lat: (f64, f64),
-) -> Result<Conditions> {
+) -> Result<Sample> {
     match field {
-        Some(f) => Ok(f
-            .sample_with(t, lat.to_degrees(), wrap_lon(lon), true, || sin_cos_lat)?
-            .conditions()),
-        None => Ok(Conditions::default()),
+        Some(f) => Ok(f.sample_with(t, lat.to_degrees(), wrap_lon(lon), true, || sin_cos_lat)?),
+        None => Ok(Sample::default()),
     }
 }
 
@@ -184,7 +182,7 @@ fn conditions(
 /// propeller's advance ratio (for the power of the state).
 struct Stage {
     k: Rates,
-    cond: Conditions,
+    weather: Sample,
     j: f64,
 }
 
@@ -209,10 +207,13 @@ fn rates(
         )));
     }
     let sin_cos_lat = lat.sin_cos();
-    let cond = conditions(field, t0 + s.t + h, lat, lon.to_degrees(), sin_cos_lat)?;
-    let (d, prop) = shipdyn::dynamics::derivatives_and_propeller(
+    let weather = sample(field, t0 + s.t + h, lat, lon.to_degrees(), sin_cos_lat)?;
+    // The directions as the field's vectors: no atan2 and no sin_cos for them per stage.
+    let (cond, dirs) = weather.directed_conditions();
+    let (d, prop) = shipdyn::dynamics::derivatives_and_propeller_directed(
         ship,
         &cond,
+        dirs,
         s.psi + h * k.psi,
         shipdyn::BodyVelocity::new(s.u + h * k.u, s.v + h * k.v, s.r + h * k.r),
         &shipdyn::Actuators::new(delta, n),
@@ -230,7 +231,7 @@ fn rates(
             r: d.r,
             sog: (d.x * d.x + d.y * d.y).sqrt(),
         },
-        cond,
+        weather,
         j: prop.j,
     })
 }
@@ -355,7 +356,8 @@ pub fn simulate_voyage(
     let mut out = VoyageResult::default();
     let mut field = field.map(Cursor::new);
     let field = &mut field;
-    let Stage { k: k1, cond, j } = rates(ship, field, t0, &s, &zero, 0.0, s.delta, n)?;
+    let Stage { k: k1, weather, j } = rates(ship, field, t0, &s, &zero, 0.0, s.delta, n)?;
+    let cond = weather.conditions();
     let mut k1 = k1;
     let mut p_prev = power_at(j)?;
     let mut cond_prev = cond;
@@ -410,13 +412,13 @@ pub fn simulate_voyage(
             s.lon += std::f64::consts::TAU;
         }
         out.steps += 1;
-        let Stage { k, cond, j } = rates(ship, field, t0, &s, &zero, 0.0, s.delta, n)?;
+        let Stage { k, weather, j } = rates(ship, field, t0, &s, &zero, 0.0, s.delta, n)?;
         k1 = k;
         let p = power_at(j)?;
         if record_every > 0 {
-            cond_prev = cond;
+            cond_prev = weather.conditions();
         }
-        out.max_hs = out.max_hs.max(cond.wave_height);
+        out.max_hs = out.max_hs.max(weather.hs);
         let (x, c, over) = tracker.locate(path, s.lat.to_degrees(), s.lon.to_degrees());
         (xte, course) = (x, c);
         out.max_xte = out.max_xte.max(xte.abs());
@@ -440,7 +442,8 @@ pub fn simulate_voyage(
             out.arrival_xte = xte.abs();
             out.mean_brake_power = energy / out.duration;
             if record_every > 0 {
-                out.track.push(track_point(&s, n, xte, &p, out.fuel, &cond));
+                out.track
+                    .push(track_point(&s, n, xte, &p, out.fuel, &weather.conditions()));
             }
             return Ok(out);
         }

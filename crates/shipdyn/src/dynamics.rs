@@ -86,6 +86,29 @@ pub(crate) trait FromTrig {
 /// [`FromTrig`] without memory.
 pub(crate) struct Fresh;
 
+/// (sin, cos) of the directions the wind and the waves come from, for a source that has them
+/// without a trigonometric call: a weather field interpolates each direction as a vector, and
+/// its normalised components are the (sin, cos) that `from.sin_cos()` would give (to
+/// rounding). Calm: (0, 1), the direction 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Directions {
+    /// (sin, cos) of the direction the wind comes from.
+    pub wind_from: (f64, f64),
+    /// (sin, cos) of the direction the waves come from.
+    pub wave_from: (f64, f64),
+}
+
+impl FromTrig for Directions {
+    #[inline]
+    fn wind_from(&mut self, _from: f64) -> (f64, f64) {
+        self.wind_from
+    }
+    #[inline]
+    fn wave_from(&mut self, _from: f64) -> (f64, f64) {
+        self.wave_from
+    }
+}
+
 impl FromTrig for Fresh {
     #[inline]
     fn wind_from(&mut self, from: f64) -> (f64, f64) {
@@ -192,6 +215,22 @@ pub fn derivatives_and_propeller(
     derivatives_sin_cos(ship, cond, psi.sin_cos(), &mut Fresh, vel, act)
 }
 
+/// [`derivatives_and_propeller`] with the directions the wind and the waves come from given by
+/// their (sin, cos) in `dirs`; `cond.wind_from` and `cond.wave_from` are not read (a source
+/// such as `weather::Sample::directed_conditions` leaves them NaN).
+#[inline]
+pub fn derivatives_and_propeller_directed(
+    ship: &Ship,
+    cond: &Conditions,
+    dirs: Directions,
+    psi: f64,
+    vel: BodyVelocity,
+    act: &Actuators,
+) -> (StateDot, PropellerState) {
+    let mut dirs = dirs;
+    derivatives_sin_cos(ship, cond, psi.sin_cos(), &mut dirs, vel, act)
+}
+
 /// [`derivatives_and_propeller`] with (sin ψ, cos ψ) given: `sin_cos_psi` must be the heading's
 /// `psi.sin_cos()` (an integrator that already has it, [`crate::integrate::StepMemo`], saves
 /// the call; the result is then bit for bit the same), and the wind's and waves' directions'
@@ -231,4 +270,50 @@ pub(crate) fn derivatives_sin_cos(
         },
         all.prop_state,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::environment::Conditions;
+
+    /// Directions given as `from.sin_cos()` reproduce the plain right-hand side bit for bit
+    /// (wind, waves and current, every built-in ship with wind areas), whatever the angle
+    /// fields of the conditions hold.
+    #[test]
+    fn directed_derivatives_are_the_plain_ones() {
+        for name in ["kvlcc2", "container300", "kvlcc2-empirical"] {
+            let ship = Ship::load(name, "full").unwrap();
+            let u0 = ship.particulars.approach_speed;
+            let n = ship.self_propulsion_rps(u0).unwrap();
+            for k in 0..40 {
+                let cond = Conditions::from_user_units(
+                    1.5,
+                    k as f64 * 9.0,
+                    25.0,
+                    k as f64 * 17.0 - 100.0,
+                    2.0,
+                    k as f64 * 23.0,
+                )
+                .unwrap();
+                let psi = k as f64 * 0.37 - 3.0;
+                let vel =
+                    BodyVelocity::new(0.9 * u0, 0.05 * u0 - 0.01 * k as f64, 0.001 * k as f64);
+                let act = Actuators::new(0.3 - 0.02 * k as f64, n);
+                let plain = derivatives_and_propeller(&ship, &cond, psi, vel, &act);
+                let dirs = Directions {
+                    wind_from: cond.wind_from.sin_cos(),
+                    wave_from: cond.wave_from.sin_cos(),
+                };
+                let blind = Conditions {
+                    wind_from: f64::NAN,
+                    wave_from: f64::NAN,
+                    ..cond
+                };
+                let directed =
+                    derivatives_and_propeller_directed(&ship, &blind, dirs, psi, vel, &act);
+                assert_eq!(format!("{plain:?}"), format!("{directed:?}"), "{name} {k}");
+            }
+        }
+    }
 }

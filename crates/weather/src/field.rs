@@ -31,6 +31,7 @@
 
 use crate::error::{Error, Extent, Result};
 use crate::time::format_iso;
+use shipdyn::dynamics::Directions;
 use shipdyn::environment::Conditions;
 
 /// At most this many channels per layer.
@@ -853,8 +854,11 @@ pub struct Sample {
     pub wind_speed: f64,
     /// Significant wave height \[m\].
     pub hs: f64,
-    /// Direction the waves come from \[rad, clockwise from north\].
-    pub wave_from: f64,
+    /// The direction the waves come from as an interpolated vector (sin, cos) (not of unit
+    /// length between nodes; (0, 0) without waves): [`Sample::wave_from`].
+    pub wave_from_sin: f64,
+    /// See [`Sample::wave_from_sin`].
+    pub wave_from_cos: f64,
     /// Wave period \[s\] where the field has one.
     pub wave_period: Option<f64>,
     /// Current toward east \[m/s\].
@@ -875,17 +879,60 @@ impl Sample {
         }
     }
 
+    /// Direction the waves come from \[rad, clockwise from north\] (0 without waves).
+    pub fn wave_from(&self) -> f64 {
+        if self.wave_from_sin == 0.0 && self.wave_from_cos == 0.0 {
+            0.0
+        } else {
+            self.wave_from_sin.atan2(self.wave_from_cos)
+        }
+    }
+
+    /// (sin, cos) of the directions the wind and the waves come from, from their interpolated
+    /// vectors (no trigonometric call; the same as the sine and cosine of
+    /// [`Sample::wind_from`] and [`Sample::wave_from`] to rounding, (0, 1) where calm).
+    #[inline]
+    pub fn directions(&self) -> Directions {
+        let unit = |s: f64, c: f64| {
+            if s == 0.0 && c == 0.0 {
+                (0.0, 1.0)
+            } else {
+                let r = (s * s + c * c).sqrt();
+                (s / r, c / r)
+            }
+        };
+        Directions {
+            wind_from: unit(-self.wind_east, -self.wind_north),
+            wave_from: unit(self.wave_from_sin, self.wave_from_cos),
+        }
+    }
+
     /// The sample as shipdyn [`Conditions`] (current gradient included).
     pub fn conditions(&self) -> Conditions {
         Conditions {
-            current_north: self.current_north,
-            current_east: self.current_east,
-            wind_speed: self.wind_speed,
             wind_from: self.wind_from(),
-            wave_height: self.hs,
-            wave_from: self.wave_from,
-            current_gradient: self.current_gradient,
+            wave_from: self.wave_from(),
+            ..self.directed_conditions().0
         }
+    }
+
+    /// The sample as [`Conditions`] without the two angles (NaN there) and their (sin, cos)
+    /// beside them, for `shipdyn::dynamics::derivatives_and_propeller_directed`: a right-hand
+    /// side in a field needs no `atan2` and no `sin_cos` for the directions.
+    #[inline]
+    pub fn directed_conditions(&self) -> (Conditions, Directions) {
+        (
+            Conditions {
+                current_north: self.current_north,
+                current_east: self.current_east,
+                wind_speed: self.wind_speed,
+                wind_from: f64::NAN,
+                wave_height: self.hs,
+                wave_from: f64::NAN,
+                current_gradient: self.current_gradient,
+            },
+            self.directions(),
+        )
     }
 }
 
@@ -945,11 +992,7 @@ impl WeatherField {
         }
         if let Some(v) = waves {
             s.hs = v[0].max(0.0);
-            s.wave_from = if v[1] == 0.0 && v[2] == 0.0 {
-                0.0
-            } else {
-                v[1].atan2(v[2])
-            };
+            (s.wave_from_sin, s.wave_from_cos) = (v[1], v[2]);
             if self.waves.as_ref().is_some_and(|w| w.channels.len() == 4) {
                 s.wave_period = Some(v[3]);
             }
@@ -1064,6 +1107,52 @@ impl shipdyn::environment::Environment for LocalWeather<'_> {
 
 #[cfg(test)]
 mod tests {
+    /// The directions' (sin, cos) from the interpolated vectors are those of the angles to
+    /// rounding, in every quadrant, with vectors not of unit length, and (0, 1) where calm;
+    /// the directed conditions are the conditions but for the two angles.
+    #[test]
+    fn directions_are_the_sines_and_cosines_of_the_angles() {
+        use super::Sample;
+        for k in 0..720 {
+            let a = (k as f64 * 0.5 + 0.1).to_radians();
+            let b = (k as f64 * 1.3 - 200.0).to_radians();
+            let s = Sample {
+                wind_east: -7.0 * a.sin(),
+                wind_north: -7.0 * a.cos(),
+                wind_speed: 7.0,
+                hs: 2.0,
+                wave_from_sin: 0.6 * b.sin(),
+                wave_from_cos: 0.6 * b.cos(),
+                current_east: 0.3,
+                current_north: -0.2,
+                ..Default::default()
+            };
+            let d = s.directions();
+            for ((sn, cs), angle) in [(d.wind_from, s.wind_from()), (d.wave_from, s.wave_from())] {
+                let (ws, wc) = angle.sin_cos();
+                assert!((sn - ws).abs() < 1e-15 && (cs - wc).abs() < 1e-15, "{k}");
+            }
+            let (c, dirs) = s.directed_conditions();
+            assert_eq!(dirs, d);
+            assert!(c.wind_from.is_nan() && c.wave_from.is_nan());
+            let full = s.conditions();
+            assert_eq!(
+                (full.wind_from, full.wave_from),
+                (s.wind_from(), s.wave_from())
+            );
+            assert_eq!(
+                shipdyn::environment::Conditions {
+                    wind_from: full.wind_from,
+                    wave_from: full.wave_from,
+                    ..c
+                },
+                full
+            );
+        }
+        let calm = Sample::default().directions();
+        assert_eq!((calm.wind_from, calm.wave_from), ((0.0, 1.0), (0.0, 1.0)));
+    }
+
     use super::*;
 
     fn grid_1deg() -> Grid {
@@ -1332,7 +1421,7 @@ mod tests {
         // Blowing toward north-east = from south-west (225°).
         assert!((s.wind_from().to_degrees().rem_euclid(360.0) - 225.0).abs() < 1e-6);
         // 350° and 10° average to 0°, not 180°.
-        assert!(s.wave_from.abs() < 1e-6, "{}", s.wave_from);
+        assert!(s.wave_from().abs() < 1e-6, "{}", s.wave_from());
         assert!((s.hs - 2.0).abs() < 1e-6);
         let c = s.conditions();
         assert!((c.wind_speed - 10.0).abs() < 1e-6);

@@ -393,7 +393,7 @@ mod tests {
             f.current.as_ref().unwrap().data()
         );
         let sg = g.sample(t, 40.0, -170.0, true).unwrap();
-        assert!((sg.hs - sm.hs).abs() < 1e-5 && (sg.wave_from - sm.wave_from).abs() < 1e-5);
+        assert!((sg.hs - sm.hs).abs() < 1e-5 && (sg.wave_from() - sm.wave_from()).abs() < 1e-5);
         // Bit-identical when built twice.
         assert_eq!(s.build().unwrap(), f);
     }
