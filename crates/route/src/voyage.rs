@@ -357,11 +357,12 @@ pub fn simulate_voyage(
     let mut field = field.map(Cursor::new);
     let field = &mut field;
     let Stage { k: k1, weather, j } = rates(ship, field, t0, &s, &zero, 0.0, s.delta, n)?;
-    let cond = weather.conditions();
     let mut k1 = k1;
     let mut p_prev = power_at(j)?;
-    let mut cond_prev = cond;
-    out.max_hs = cond.wave_height;
+    // The weather of the last step start, turned into conditions (angles) only when a track
+    // point is recorded.
+    let mut weather_prev = weather;
+    out.max_hs = weather.hs;
     let mut energy = 0.0;
     let max_steps = (max_duration / dt).ceil() as usize;
     let mut prev_overshoot;
@@ -378,8 +379,14 @@ pub fn simulate_voyage(
             )));
         }
         if record_every > 0 && out.steps.is_multiple_of(record_every) {
-            out.track
-                .push(track_point(&s, n, xte, &p_prev, out.fuel, &cond_prev));
+            out.track.push(track_point(
+                &s,
+                n,
+                xte,
+                &p_prev,
+                out.fuel,
+                &weather_prev.conditions(),
+            ));
         }
         let cmd = autopilot.order(xte, wrap_pi(s.psi - course), s.r);
         let d_half = move_toward(s.delta, cmd, rate * 0.5 * dt);
@@ -416,7 +423,7 @@ pub fn simulate_voyage(
         k1 = k;
         let p = power_at(j)?;
         if record_every > 0 {
-            cond_prev = weather.conditions();
+            weather_prev = weather;
         }
         out.max_hs = out.max_hs.max(weather.hs);
         let (x, c, over) = tracker.locate(path, s.lat.to_degrees(), s.lon.to_degrees());
