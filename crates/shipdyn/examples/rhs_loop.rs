@@ -36,17 +36,7 @@ fn main() -> Result<(), shipdyn::Error> {
     let t0 = std::time::Instant::now();
     match what {
         "step" => {
-            // A steady turn: the rudder rests at its order, as in most steps of a manoeuvre.
-            let mut s = ShipState {
-                u: 0.8 * u0,
-                v: -0.1 * u0,
-                r: 0.3 * u0 / l,
-                delta: 0.61,
-                n,
-                ..Default::default()
-            };
-            let orders = Orders { rudder: 0.61, n };
-            let dt = ship.l_over_v() / 40.0;
+            let (mut s, orders, dt) = steady_turn(&ship, n);
             for _ in 0..n_evals {
                 let next = step(black_box(&ship), &Calm, black_box(&s), &orders, dt);
                 acc += next.r;
@@ -60,16 +50,7 @@ fn main() -> Result<(), shipdyn::Error> {
             let wx = Uniform(Conditions::from_user_units(
                 3.0, 180.0, 20.0, 225.0, 1.0, 225.0,
             )?);
-            let mut s = ShipState {
-                u: 0.8 * u0,
-                v: -0.1 * u0,
-                r: 0.3 * u0 / l,
-                delta: 0.61,
-                n,
-                ..Default::default()
-            };
-            let orders = Orders { rudder: 0.61, n };
-            let dt = ship.l_over_v() / 40.0;
+            let (mut s, orders, dt) = steady_turn(&ship, n);
             let mut memo = StepMemo::default();
             for _ in 0..n_evals {
                 let next = step_memo(black_box(&ship), &wx, black_box(&s), &orders, dt, &mut memo);
@@ -116,6 +97,21 @@ fn main() -> Result<(), shipdyn::Error> {
         el / n_evals as f64 * 1e9
     );
     Ok(())
+}
+
+/// A steady turn (the rudder resting at its 35° order, as in most steps of a manoeuvre): the
+/// state, the orders and the step L/V/40 of the `step` and `stepwx` loops.
+fn steady_turn(ship: &Ship, n: f64) -> (ShipState, Orders, f64) {
+    let u0 = ship.particulars.approach_speed;
+    let s = ShipState {
+        u: 0.8 * u0,
+        v: -0.1 * u0,
+        r: 0.3 * u0 / ship.particulars.lpp,
+        delta: 0.61,
+        n,
+        ..Default::default()
+    };
+    (s, Orders { rudder: 0.61, n }, ship.l_over_v() / 40.0)
 }
 
 /// The `rhs` loop's evaluations, `K` lanes per call (lane i of call k is evaluation k K + i).

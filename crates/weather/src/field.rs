@@ -16,7 +16,8 @@
 //!   times; e.g. a climatological current).
 //! - **Vectors** are stored as components (wind u/v toward east/north; the wave
 //!   from-direction as the unit vector (sin, cos); current u/v), so no trigonometry is done per
-//!   node at evaluation; directions come from one `atan2` of the interpolated vector. The wind
+//!   node at evaluation; directions come from one `atan2` of the interpolated vector, or, for
+//!   a right-hand side, as the normalised vector itself ([`Sample::directed_conditions`]). The wind
 //!   *speed* is stored and interpolated as a magnitude as well (interpolating only the
 //!   components would lower the speed where the direction turns between nodes).
 //! - **Missing nodes** (NaN: land in a wave model, gaps): the bilinear weights are renormalised
