@@ -7,7 +7,7 @@ use rayon::prelude::*;
 
 use crate::beam::{BeamSearch, Sequential, Tail};
 use crate::cmaes::CmaEs;
-use crate::eval::{Evaluator, Exhausted};
+use crate::eval::{Below, Evaluator, Exhausted};
 use crate::grid::Grid;
 use crate::rng::Rng;
 use crate::state_beam::StateBeam;
@@ -202,7 +202,7 @@ where
                 continue;
             }
             let pts: Vec<Vec<f64>> = cand.iter().map(|y| grid.real(y)).collect();
-            let vals = match ev.eval_batch(&pts) {
+            let vals = match ev.eval_batch_below(&pts, fx) {
                 Ok(v) => v,
                 Err(Exhausted) => {
                     // Take the best of what was evaluated, uncertified.
@@ -275,6 +275,7 @@ impl IteratedLocalSearch {
         check_dim(x0, grid)?;
         let mut c = Chain::new(
             &f,
+            None,
             self.parallel,
             Rng::new(self.seed),
             grid.nearest(x0),
@@ -410,7 +411,7 @@ where
             }
         } else {
             let pts: Vec<Vec<f64>> = cand.iter().map(|y| grid.real(y)).collect();
-            vals = ev.eval_batch(&pts).ok()?;
+            vals = ev.eval_batch_below(&pts, *fx).ok()?;
             best = first_min_below(&vals, *fx);
         }
         match best {
@@ -585,11 +586,19 @@ where
 }
 
 impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
-    /// A chain from `x0` (cost `f0` if known: then it spends nothing on it).
-    fn new(f: &'a F, parallel: bool, rng: Rng, x0: Vec<i64>, f0: Option<f64>) -> Self {
+    /// A chain from `x0` (cost `f0` if known: then it spends nothing on it); `below`, the
+    /// bounded form of `f` for its descents, if there is one.
+    fn new(
+        f: &'a F,
+        below: Option<&'a Below<'a>>,
+        parallel: bool,
+        rng: Rng,
+        x0: Vec<i64>,
+        f0: Option<f64>,
+    ) -> Self {
         let n = x0.len();
         Chain {
-            ev: Evaluator::new(f, 0, parallel, true),
+            ev: Evaluator::new(f, 0, parallel, true).with_below(below),
             rng,
             xb: x0.clone(),
             ex: x0.clone(),
@@ -806,7 +815,7 @@ impl<'a, F: Fn(&[f64]) -> f64 + Sync> Chain<'a, F> {
             }
         }
         let pts: Vec<Vec<f64>> = cand.iter().map(|(_, y)| grid.real(y)).collect();
-        let vals = self.ev.eval_batch(&pts).ok()?;
+        let vals = self.ev.eval_batch_below(&pts, self.fex).ok()?;
         let Some(b) = first_min_below(&vals, self.fex) else {
             return Some(());
         };
@@ -1188,7 +1197,7 @@ impl Portfolio {
     where
         F: Fn(&[f64]) -> f64 + Sync,
     {
-        self.run(&f, starts, bounds, None)
+        self.run(&f, None, starts, bounds, None)
     }
 
     /// [`Portfolio::minimize`] for a [`Sequential`] problem whose cost `f` is (for instance
@@ -1205,6 +1214,50 @@ impl Portfolio {
     pub fn minimize_sequential<F, P>(
         &self,
         f: F,
+        problem: &P,
+        starts: &[Start],
+        bounds: &Bounds,
+    ) -> Result<PortfolioResult, Error>
+    where
+        F: Fn(&[f64]) -> f64 + Sync,
+        P: Sequential,
+        P::Checkpoint: Sync,
+    {
+        self.sequential(&f, None, problem, starts, bounds)
+    }
+
+    /// [`Portfolio::minimize_sequential`] with a **bounded evaluation** `below(x, bound)` of
+    /// the same objective: the cost of `x` if it is below `bound`, otherwise any value
+    /// `>= bound` (for instance [`StagedCache::cost_below`](crate::StagedCache::cost_below), which stops simulating once
+    /// [`Staged::lower_bound`](crate::Staged::lower_bound) reaches the bound). It is used where
+    /// a phase only compares trial points with a bound: the iterated-local-search chains'
+    /// descents (against the current cost) and the polish (against the point being
+    /// polished), so a rejected trial costs less. Every decision, count, trace and the result
+    /// are those of `minimize_sequential(f, ..)`; only the work differs.
+    ///
+    /// # Errors
+    /// As [`Portfolio::minimize_sequential`].
+    pub fn minimize_sequential_bounded<F, B, P>(
+        &self,
+        f: F,
+        below: B,
+        problem: &P,
+        starts: &[Start],
+        bounds: &Bounds,
+    ) -> Result<PortfolioResult, Error>
+    where
+        F: Fn(&[f64]) -> f64 + Sync,
+        B: Fn(&[f64], f64) -> f64 + Sync,
+        P: Sequential,
+        P::Checkpoint: Sync,
+    {
+        self.sequential(&f, Some(&below), problem, starts, bounds)
+    }
+
+    fn sequential<'a, F, P>(
+        &self,
+        f: &'a F,
+        below: Option<&'a Below<'a>>,
         problem: &P,
         starts: &[Start],
         bounds: &Bounds,
@@ -1359,12 +1412,13 @@ impl Portfolio {
             }
             out
         };
-        self.run(&f, starts, bounds, Some(&phase0))
+        self.run(f, below, starts, bounds, Some(&phase0))
     }
 
-    fn run<F>(
+    fn run<'a, F>(
         &self,
-        f: &F,
+        f: &'a F,
+        below: Option<&'a Below<'a>>,
         starts: &[Start],
         bounds: &Bounds,
         phase0: Option<&Phase0<'_>>,
@@ -1525,6 +1579,7 @@ impl Portfolio {
             .map(|(c, &i)| {
                 let mut ch = Chain::new(
                     f,
+                    below,
                     self.parallel,
                     Rng::for_task(self.seed, (tasks1 + c) as u64),
                     out1[i].idx.clone(),
@@ -1632,6 +1687,7 @@ impl Portfolio {
                 seeds.push(i);
                 let mut ch = Chain::new(
                     f,
+                    below,
                     self.parallel,
                     Rng::for_task(self.seed, (tasks1 + chains.len()) as u64),
                     out1[i].idx.clone(),
@@ -1673,7 +1729,7 @@ impl Portfolio {
             if left == 0 {
                 break;
             }
-            let mut ev = Evaluator::new(f, left, self.parallel, true);
+            let mut ev = Evaluator::new(f, left, self.parallel, true).with_below(below);
             let (x, fx, cert, _) = polish_in(&mut ev, grid, px.clone(), Some(pf));
             ppts.push((used, pf));
             for &(e, v) in &ev.trace {

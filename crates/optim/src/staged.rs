@@ -41,6 +41,16 @@ pub trait Staged: Sync {
     /// The cost from the checkpoint after the last stage.
     fn finish(&self, cp: &Self::Checkpoint) -> f64;
 
+    /// A lower bound on the cost of every point whose stages up to `cp` were these, i.e. on
+    /// [`Staged::finish`] of every checkpoint reached from `cp` (for a cost that adds
+    /// non-negative terms stage by stage: the cost so far). [`StagedCache::cost_below`] stops
+    /// an evaluation once it reaches the caller's bound. Default `-inf` (no bound: every
+    /// evaluation runs to the end).
+    fn lower_bound(&self, cp: &Self::Checkpoint) -> f64 {
+        let _ = cp;
+        f64::NEG_INFINITY
+    }
+
     /// The cost of `x` without any cache (all stages from the start). `x.len()` must equal
     /// [`Staged::stages`].
     fn cost_plain(&self, x: &[f64]) -> f64 {
@@ -64,6 +74,8 @@ pub struct CacheStats {
     /// Stages a plain evaluation would have simulated (`evaluations × stages`, less stages
     /// skipped after a breakdown).
     pub stages_requested: u64,
+    /// Evaluations of [`StagedCache::cost_below`] that stopped at their bound.
+    pub stopped_at_bound: u64,
 }
 
 impl CacheStats {
@@ -120,6 +132,7 @@ pub struct StagedCache<'p, P: Staged> {
     evaluations: AtomicU64,
     simulated: AtomicU64,
     requested: AtomicU64,
+    stopped: AtomicU64,
 }
 
 impl<'p, P: Staged> StagedCache<'p, P> {
@@ -142,6 +155,7 @@ impl<'p, P: Staged> StagedCache<'p, P> {
             evaluations: AtomicU64::new(0),
             simulated: AtomicU64::new(0),
             requested: AtomicU64::new(0),
+            stopped: AtomicU64::new(0),
         }
     }
 
@@ -156,12 +170,24 @@ impl<'p, P: Staged> StagedCache<'p, P> {
             evaluations: self.evaluations.load(Ordering::Relaxed),
             stages_simulated: self.simulated.load(Ordering::Relaxed),
             stages_requested: self.requested.load(Ordering::Relaxed),
+            stopped_at_bound: self.stopped.load(Ordering::Relaxed),
         }
     }
 
     /// Bit-identical to `self.problem().cost_plain(x)`. A point of the wrong length is
     /// evaluated plainly (the objective decides what that means) and not cached.
     pub fn cost(&self, x: &[f64]) -> f64 {
+        self.cost_below(x, f64::INFINITY)
+    }
+
+    /// A **bounded evaluation**: [`StagedCache::cost`] of `x` if that is below `bound`;
+    /// otherwise some value `>= bound`, because the evaluation stops after the first stage at
+    /// whose end [`Staged::lower_bound`] reaches `bound` (and returns that lower bound). The
+    /// checkpoints up to there are cached as usual. A search that only compares trial points
+    /// with a bound (a descent against its current cost) thus skips the rest of the
+    /// simulation of the points it rejects, and takes exactly the decisions it takes with
+    /// `cost`. Stages it skips count as requested, not as simulated.
+    pub fn cost_below(&self, x: &[f64], bound: f64) -> f64 {
         let n = self.problem.stages();
         self.evaluations.fetch_add(1, Ordering::Relaxed);
         if x.len() != n {
@@ -221,25 +247,55 @@ impl<'p, P: Staged> StagedCache<'p, P> {
             self.simulated.fetch_add(n as u64, Ordering::Relaxed);
             return self.problem.cost_plain(x);
         };
-        // 2. Simulate the remaining stages, storing each checkpoint.
+        // 2. Simulate the remaining stages, storing each checkpoint; with a finite bound,
+        //    stop at the end of the first stage (or at the resumed checkpoint) whose lower
+        //    bound reaches it.
         let start = cps.len();
         let mut cp = match cps.last() {
             Some(c) => c.clone(),
             None => self.problem.initial(),
         };
-        let mut ok = true;
-        for k in start..n {
-            if !self.problem.advance(&mut cp, k, x) {
-                ok = false;
-                break;
+        let reached = |cp: &P::Checkpoint| {
+            if bound < f64::INFINITY {
+                let lb = self.problem.lower_bound(cp);
+                (lb >= bound).then_some(lb)
+            } else {
+                None
             }
-            cps.push(cp.clone());
+        };
+        let mut ok = true;
+        let mut cut = if start > 0 && start < n {
+            reached(&cp)
+        } else {
+            None
+        };
+        if cut.is_none() {
+            for k in start..n {
+                if !self.problem.advance(&mut cp, k, x) {
+                    ok = false;
+                    break;
+                }
+                cps.push(cp.clone());
+                if k + 1 < n {
+                    cut = reached(&cp);
+                    if cut.is_some() {
+                        break;
+                    }
+                }
+            }
         }
         let done = cps.len() - start + usize::from(!ok);
         self.simulated.fetch_add(done as u64, Ordering::Relaxed);
-        self.requested
-            .fetch_add((start + done) as u64, Ordering::Relaxed);
-        let cost = if ok {
+        let req = if cut.is_some() {
+            self.stopped.fetch_add(1, Ordering::Relaxed);
+            n
+        } else {
+            start + done
+        };
+        self.requested.fetch_add(req as u64, Ordering::Relaxed);
+        let cost = if let Some(lb) = cut {
+            lb
+        } else if ok {
             self.problem.finish(&cp)
         } else {
             f64::INFINITY
@@ -338,5 +394,58 @@ mod tests {
             .map(|p| Logistic.cost_plain(p).to_bits())
             .collect();
         assert_eq!(a, b);
+    }
+
+    /// A damped sum with a non-negative running cost: the cost so far bounds the cost.
+    struct Damped;
+    impl Staged for Damped {
+        type Checkpoint = (f64, f64);
+        fn stages(&self) -> usize {
+            10
+        }
+        fn initial(&self) -> (f64, f64) {
+            (1.0, 0.0)
+        }
+        fn advance(&self, cp: &mut (f64, f64), k: usize, x: &[f64]) -> bool {
+            cp.0 = 0.8 * cp.0 + x[k] - 0.1 * (k as f64).sin();
+            cp.1 += cp.0 * cp.0;
+            true
+        }
+        fn finish(&self, cp: &(f64, f64)) -> f64 {
+            cp.1
+        }
+        fn lower_bound(&self, cp: &(f64, f64)) -> f64 {
+            cp.1
+        }
+    }
+
+    #[test]
+    fn a_bounded_evaluation_is_exact_below_its_bound_and_stops_above_it() {
+        let cache = StagedCache::new(&Damped, 4);
+        let mut s = 11u64;
+        for t in 0..300 {
+            let x: Vec<f64> = (0..10).map(|_| (lcg(&mut s) % 7) as f64 - 3.0).collect();
+            let exact = Damped.cost_plain(&x);
+            let bound = exact * [0.3, 0.9, 1.0, 1.1, 2.0][t % 5];
+            let v = cache.cost_below(&x, bound);
+            if exact < bound {
+                assert_eq!(v.to_bits(), exact.to_bits(), "trial {t}");
+            } else {
+                assert!(v >= bound && v <= exact, "trial {t}: {v} {bound} {exact}");
+            }
+            // Whatever the cut left cached, the exact cost is bit for bit the plain one.
+            assert_eq!(cache.cost(&x).to_bits(), exact.to_bits(), "trial {t}");
+        }
+        let st = cache.stats();
+        assert!(st.stopped_at_bound > 50, "{st:?}");
+        assert_eq!(st.stages_requested, 600 * 10);
+        // Without a lower bound (the default) nothing stops.
+        let plain = StagedCache::new(&Logistic, 4);
+        let x = [1.0; 12];
+        assert_eq!(
+            plain.cost_below(&x, -1e300).to_bits(),
+            Logistic.cost_plain(&x).to_bits()
+        );
+        assert_eq!(plain.stats().stopped_at_bound, 0);
     }
 }

@@ -369,6 +369,9 @@ impl Staged for Track {
     fn finish(&self, cp: &(f64, f64, f64)) -> f64 {
         cp.2
     }
+    fn lower_bound(&self, cp: &(f64, f64, f64)) -> f64 {
+        cp.2
+    }
 }
 impl Sequential for Track {
     fn policies(&self) -> usize {
@@ -448,6 +451,22 @@ fn beam_search_and_the_portfolio_beam_phase_on_a_staged_problem() {
     };
     let (r1, r2) = (run(1), run(2));
     assert_eq!(r1, r2);
+    // Bounded evaluations in the chains' descents and the polish: the same result, less work.
+    for threads in [1, 2] {
+        let cache = StagedCache::new(&Track, 32);
+        let rb = pool(threads, || {
+            p.minimize_sequential_bounded(
+                |x: &[f64]| cache.cost(x),
+                |x: &[f64], bound: f64| cache.cost_below(x, bound),
+                &Track,
+                std::slice::from_ref(&zero),
+                &b,
+            )
+        })
+        .unwrap();
+        assert_eq!(rb, r1, "{threads} threads");
+        assert!(cache.stats().stopped_at_bound > 0, "{:?}", cache.stats());
+    }
     assert!(r1.evaluations <= 20_000);
     assert_eq!(r1.f, Track.cost_plain(&r1.x));
     assert!(

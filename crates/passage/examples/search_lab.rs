@@ -352,7 +352,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 ..pf.clone()
             };
             let t0 = Instant::now();
-            let r = pfs.minimize_sequential(|x: &[f64]| cache.cost(x), &p, &starts, &b)?;
+            let r = pfs.minimize_sequential_bounded(
+                |x: &[f64]| cache.cost(x),
+                |x: &[f64], bound: f64| cache.cost_below(x, bound),
+                &p,
+                &starts,
+                &b,
+            )?;
             let best = &r.runs[r.best_run];
             println!(
                 "{:<28} seed {} cost {:>9.1} cert {} within1% {:>2}/{} evals {:>6} wall {:>6.2}s sim {:>4.1}% best {} {}",

@@ -1024,6 +1024,13 @@ impl Scenario {
             evaluated(c);
             c
         };
+        // The same cost where a search only asks "below this bound?": a rejected trial stops
+        // once its cost so far reaches the bound (the same decisions, less simulation).
+        let below = |x: &[f64], bound: f64| {
+            let c = cache.cost_below(x, bound);
+            evaluated(c);
+            c
+        };
         let max_evals = self.max_evals(case);
         let points: Vec<Vec<f64>> = starts.iter().map(|(_, x)| x.clone()).collect();
         let (x, evaluations, best_start, quality, convergence) = match method {
@@ -1107,7 +1114,7 @@ impl Scenario {
                     })
                     .collect();
                 let r = pf
-                    .minimize_sequential(f, &passage, &st, &bounds)
+                    .minimize_sequential_bounded(f, below, &passage, &st, &bounds)
                     .map_err(optim_err)?;
                 let best = &r.runs[r.best_run];
                 let quality = Quality {

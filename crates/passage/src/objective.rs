@@ -603,6 +603,17 @@ impl Staged for Passage<'_> {
         }
     }
 
+    /// The cost so far: every step adds `dt/2 · (|XTE| + |XTE'| + w · (out + out'))` and every
+    /// hold `rudder_change_weight · |Δ order|`, none negative while both weights are `>= 0`
+    /// (the scenario boundary holds them there); otherwise no bound.
+    fn lower_bound(&self, cp: &Checkpoint) -> f64 {
+        if self.outside_weight >= 0.0 && self.rudder_change_weight >= 0.0 {
+            self.finish(cp)
+        } else {
+            f64::NEG_INFINITY
+        }
+    }
+
     fn cost_plain(&self, x: &[f64]) -> f64 {
         self.cost(x)
     }

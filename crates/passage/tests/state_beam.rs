@@ -135,6 +135,24 @@ fn portfolio_with_a_state_beam_share_keeps_its_budget() {
     let (r1, r2) = (run(1), run(2));
     assert_eq!((r1.f.to_bits(), &r1.x), (r2.f.to_bits(), &r2.x));
     assert!(r1.evaluations <= 2_000, "{}", r1.evaluations);
+    // Bounded evaluations (a rejected trial stops at the cost it has to beat) change the work,
+    // not the result: the same runs, traces and point, for 1 and 2 threads.
+    for k in [1, 2] {
+        let cache = StagedCache::new(&p, 64);
+        let rb = in_pool(k, || {
+            pf.minimize_sequential_bounded(
+                |x: &[f64]| cache.cost(x),
+                |x: &[f64], bound: f64| cache.cost_below(x, bound),
+                &p,
+                &starts,
+                &b,
+            )
+            .unwrap()
+        });
+        assert_eq!(rb, r1, "{k} threads");
+        let st = cache.stats();
+        assert!(st.stopped_at_bound > 0, "{st:?}");
+    }
     let sb = r1
         .runs
         .iter()
