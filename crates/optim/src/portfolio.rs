@@ -1050,7 +1050,8 @@ pub struct PortfolioResult {
 /// Every run draws from its own stream `Rng::for_task(seed, run)`, and all comparisons happen
 /// in run order after the concurrent work, so the result is bit-identical for any number of
 /// threads. A given start is evaluated first by its Hooke–Jeeves run, so the result is never
-/// worse than any start (while the budget covers one evaluation per run).
+/// worse than any start; a budget below one evaluation per phase-1 run is refused, and phase 0
+/// leaves at least that much, so the portfolio never spends more than `max_evals`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Portfolio {
     /// Total evaluation budget (>= 1). Default `20_000`.
@@ -1490,13 +1491,29 @@ impl Portfolio {
                 "give a start point, a random start or a CMA-ES run",
             ));
         }
+        if tasks1 > self.max_evals {
+            return Err(Error::invalid(
+                "max_evals",
+                self.max_evals,
+                format!(
+                    "the budget must cover one evaluation per phase-1 run: {} starts + {} \
+                     random starts + {} CMA-ES runs = {tasks1}",
+                    starts.len(),
+                    self.random_starts,
+                    self.cma_runs
+                ),
+            ));
+        }
         let hood = polish_neighbourhood(n) + polish_wide_singles(&grid);
         let reserve = ((self.polish_reserve * hood as f64) as usize).min(self.max_evals / 3);
         // Phase 0: the beams (sequential problems only).
         let out0: Vec<RunOut> = match phase0 {
             Some(p0) => {
                 let share = (self.beam_fraction + self.state_beam_fraction).min(1.0);
-                let b = ((self.max_evals - reserve) as f64 * share) as usize;
+                // Phase 1 needs one evaluation per run after phase 0 (a bound that only
+                // small budgets reach).
+                let b = (((self.max_evals - reserve) as f64 * share) as usize)
+                    .min(self.max_evals.saturating_sub(reserve + tasks1));
                 let xs: Vec<Vec<f64>> = starts.iter().map(|s| s.x.clone()).collect();
                 p0(&grid, b, &xs)
             }
@@ -2121,6 +2138,58 @@ mod tests {
             },
         ] {
             assert!(bad.minimize_sequential(f, &Track, &starts, &b).is_err());
+        }
+    }
+
+    /// Small budgets: every phase-1 run gets its one evaluation and the total stays within the
+    /// budget, with or without phase 0; fewer evaluations than phase-1 runs are refused.
+    #[test]
+    fn a_small_budget_is_kept_or_refused() {
+        let b = Bounds::uniform(TARGET.len(), -3.0, 3.0).unwrap();
+        let starts: Vec<Start> = (0..4)
+            .map(|k| Start {
+                label: format!("s{k}"),
+                x: vec![k as f64 - 1.5; TARGET.len()],
+            })
+            .collect();
+        let f = |x: &[f64]| Track.cost_plain(x);
+        for (beam, sb) in [(0.0, 0.0), (0.5, 0.5), (0.0, 1.0)] {
+            // 4 starts + 2 random starts + 1 CMA-ES run = 7 phase-1 runs.
+            for max_evals in [7, 8, 12, 30, 100] {
+                let pf = Portfolio {
+                    max_evals,
+                    seed: 2,
+                    random_starts: 2,
+                    cma_runs: 1,
+                    beam_fraction: beam,
+                    state_beam_fraction: sb,
+                    state_beam: StateBeam {
+                        cell_scale: 2.0,
+                        ..StateBeam::default()
+                    },
+                    ..Portfolio::default()
+                };
+                let r = pf.minimize_sequential(f, &Track, &starts, &b).unwrap();
+                assert!(r.evaluations <= max_evals, "{beam} {sb} {max_evals}: {r:?}");
+                let spent: usize = r.runs.iter().map(|r| r.evaluations).sum();
+                assert!(spent <= max_evals, "{beam} {sb} {max_evals}: {spent}");
+                // Never worse than a start.
+                let best_start = starts
+                    .iter()
+                    .map(|s| Track.cost_plain(&s.x))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(r.f <= best_start);
+                let short = Portfolio {
+                    max_evals: 6,
+                    ..pf.clone()
+                };
+                let e = short
+                    .minimize_sequential(f, &Track, &starts, &b)
+                    .unwrap_err()
+                    .to_string();
+                assert!(e.contains("max_evals") && e.contains("= 7"), "{e}");
+                assert!(short.minimize(f, &starts, &b).is_err());
+            }
         }
     }
 }
