@@ -1229,12 +1229,13 @@ impl Portfolio {
 
     /// [`Portfolio::minimize_sequential`] with a **bounded evaluation** `below(x, bound)` of
     /// the same objective: the cost of `x` if it is below `bound`, otherwise any value
-    /// `>= bound` (for instance [`StagedCache::cost_below`](crate::StagedCache::cost_below), which stops simulating once
-    /// [`Staged::lower_bound`](crate::Staged::lower_bound) reaches the bound). It is used where
-    /// a phase only compares trial points with a bound: the iterated-local-search chains'
-    /// descents (against the current cost) and the polish (against the point being
-    /// polished), so a rejected trial costs less. Every decision, count, trace and the result
-    /// are those of `minimize_sequential(f, ..)`; only the work differs.
+    /// `>= bound` (for instance [`StagedCache::cost_below`](crate::StagedCache::cost_below),
+    /// which stops simulating once [`Staged::lower_bound`](crate::Staged::lower_bound)
+    /// reaches the bound). It is used where a phase only compares trial points with a bound:
+    /// the iterated-local-search chains' descents (against the current cost) and the polish
+    /// (against the point being polished), so a rejected trial costs less. Every decision,
+    /// count, trace and the result are those of `minimize_sequential(f, ..)`; only the work
+    /// differs.
     ///
     /// # Errors
     /// As [`Portfolio::minimize_sequential`].
