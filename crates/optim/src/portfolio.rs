@@ -1054,7 +1054,8 @@ pub struct PortfolioResult {
 /// leaves at least that much, so the portfolio never spends more than `max_evals`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Portfolio {
-    /// Total evaluation budget (>= 1). Default `20_000`.
+    /// Total evaluation budget (at least one evaluation per phase-1 run: the starts, the
+    /// random starts and the CMA-ES runs). Default `20_000`.
     pub max_evals: usize,
     /// Seed. Default `0`.
     pub seed: u64,

@@ -182,7 +182,8 @@ impl<'p, P: Staged> StagedCache<'p, P> {
 
     /// A **bounded evaluation**: [`StagedCache::cost`] of `x` if that is below `bound`;
     /// otherwise some value `>= bound`, because the evaluation stops after the first stage at
-    /// whose end [`Staged::lower_bound`] reaches `bound` (and returns that lower bound). The
+    /// whose end [`Staged::lower_bound`] reaches `bound` (and returns that lower bound). A
+    /// bound that is not finite asks for the exact cost. The
     /// checkpoints up to there are cached as usual. A search that only compares trial points
     /// with a bound (a descent against its current cost) thus skips the rest of the
     /// simulation of the points it rejects, and takes exactly the decisions it takes with
@@ -256,7 +257,7 @@ impl<'p, P: Staged> StagedCache<'p, P> {
             None => self.problem.initial(),
         };
         let reached = |cp: &P::Checkpoint| {
-            if bound < f64::INFINITY {
+            if bound.is_finite() {
                 let lb = self.problem.lower_bound(cp);
                 (lb >= bound).then_some(lb)
             } else {
@@ -439,13 +440,21 @@ mod tests {
         let st = cache.stats();
         assert!(st.stopped_at_bound > 50, "{st:?}");
         assert_eq!(st.stages_requested, 600 * 10);
-        // Without a lower bound (the default) nothing stops.
+        // Without a lower bound (the default) nothing stops, and a bound that is not finite
+        // asks for the exact cost.
         let plain = StagedCache::new(&Logistic, 4);
         let x = [1.0; 12];
-        assert_eq!(
-            plain.cost_below(&x, -1e300).to_bits(),
-            Logistic.cost_plain(&x).to_bits()
-        );
+        for bound in [-1e300, f64::NEG_INFINITY, f64::NAN] {
+            assert_eq!(
+                plain.cost_below(&x, bound).to_bits(),
+                Logistic.cost_plain(&x).to_bits()
+            );
+        }
         assert_eq!(plain.stats().stopped_at_bound, 0);
+        let y = [0.5; 10];
+        assert_eq!(
+            cache.cost_below(&y, f64::NEG_INFINITY).to_bits(),
+            Damped.cost_plain(&y).to_bits()
+        );
     }
 }
