@@ -265,25 +265,19 @@ impl<'p, P: Staged> StagedCache<'p, P> {
             }
         };
         let mut ok = true;
-        let mut cut = if start > 0 && start < n {
-            reached(&cp)
-        } else {
-            None
-        };
-        if cut.is_none() {
-            for k in start..n {
-                if !self.problem.advance(&mut cp, k, x) {
-                    ok = false;
+        let mut cut = None;
+        for k in start..n {
+            if k > 0 {
+                cut = reached(&cp);
+                if cut.is_some() {
                     break;
                 }
-                cps.push(cp.clone());
-                if k + 1 < n {
-                    cut = reached(&cp);
-                    if cut.is_some() {
-                        break;
-                    }
-                }
             }
+            if !self.problem.advance(&mut cp, k, x) {
+                ok = false;
+                break;
+            }
+            cps.push(cp.clone());
         }
         let done = cps.len() - start + usize::from(!ok);
         self.simulated.fetch_add(done as u64, Ordering::Relaxed);

@@ -222,12 +222,11 @@ pub fn derivatives_and_propeller(
 pub fn derivatives_and_propeller_directed(
     ship: &Ship,
     cond: &Conditions,
-    dirs: Directions,
+    mut dirs: Directions,
     psi: f64,
     vel: BodyVelocity,
     act: &Actuators,
 ) -> (StateDot, PropellerState) {
-    let mut dirs = dirs;
     derivatives_sin_cos(ship, cond, psi.sin_cos(), &mut dirs, vel, act)
 }
 
