@@ -1,9 +1,10 @@
 //! Scenario-level benchmarks: one cost evaluation of the Bosporus passage (KVLCC2, 540 s,
-//! dt = 2 s, 18 held rudder orders) and the whole default matrix of scenarios/bosporus.toml
-//! (6 cases × 2 optimisers) on pools of 1 and 2 threads; one evaluation through the prefix-state
-//! cache when only the last order changed; one portfolio search of the first case; one Hooke–Jeeves run (lattice, from the
-//! pilot schedule, sequential) with the plain objective and with the prefix-state cache
-//! (`passage::optim::StagedCache`).
+//! dt = 2 s, 18 held rudder orders); one evaluation through the prefix-state cache when only
+//! the last order changed; one Hooke–Jeeves run (lattice, from the pilot schedule,
+//! sequential) with the plain objective and with the prefix-state cache
+//! (`passage::optim::StagedCache`); one portfolio search of the first case; the whole default
+//! matrix of scenarios/bosporus.toml (7 cases, portfolio) on pools of 1 and 2 threads, and its
+//! six Table 2 cases on 2 threads.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -72,7 +73,12 @@ fn bench(c: &mut Criterion) {
     });
     g.finish();
     // The default matrix on a pool of 1 and of 2 threads (results are bit-identical; the ratio
-    // of the two times is the parallel efficiency).
+    // of the two times is the parallel efficiency), and the six cases of seed 000's Table 2
+    // (the matrix without the fixed-distance case) on 2 threads: the search issue's target
+    // is 30 s wall on 2 cores.
+    let mut six = sc.clone();
+    six.cases.retain(|c| c.name != "N-extreme-35-fixed-distance");
+    assert_eq!(six.cases.len(), 6, "the six Table 2 cases");
     let mut g = c.benchmark_group("matrix");
     g.sample_size(10);
     for threads in [1, 2] {
@@ -83,6 +89,11 @@ fn bench(c: &mut Criterion) {
         g.bench_function(format!("bosporus_default_matrix_{threads}_threads"), |b| {
             b.iter(|| pool.install(|| sc.run().expect("matrix")))
         });
+        if threads == 2 {
+            g.bench_function("bosporus_six_cases_2_threads", |b| {
+                b.iter(|| pool.install(|| six.run().expect("six cases")))
+            });
+        }
     }
     g.finish();
 }

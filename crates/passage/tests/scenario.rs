@@ -41,9 +41,15 @@ fn bundled_scenario_loads_with_the_table_2_matrix() {
     let m = &sc.cases[2].conditions;
     assert!((m.current_north + 3.0 * shipdyn::units::MPS_PER_KNOT).abs() < 1e-12);
     assert!((sc.ship.particulars.rudder_rate.to_degrees() - 2.34).abs() < 1e-12);
-    // Only the 36-order case has its own budget; quick runs drop it.
+    // Three cases have their own budget (the harder ±35° and fixed-distance cases more, the
+    // ±20° case less); quick runs drop them.
     for case in &sc.cases {
-        let own = (case.passage == "N-long").then_some(100_000);
+        let own = match case.name.as_str() {
+            "N-ideal-35" => Some(60_000),
+            "N-ideal-20" => Some(25_000),
+            "N-extreme-35-fixed-distance" => Some(200_000),
+            _ => None,
+        };
         assert_eq!(case.max_evals, own, "{}", case.name);
         assert_eq!(
             sc.max_evals(case),
@@ -311,8 +317,8 @@ fn dict_scenario_equals_toml_scenario() {
 }
 
 /// The matrix hands out its longest chain first; the work estimate that orders them is the
-/// budget times the orders: the 36-order fixed-distance case (100 000 evaluations) outweighs
-/// every 18-order case (40 000).
+/// budget times the orders: the 36-order fixed-distance case (200 000 evaluations) outweighs
+/// every 18-order case (25 000 to 60 000).
 #[test]
 fn case_work_is_budget_times_orders() {
     let sc = Scenario::load(Path::new(concat!(
@@ -334,7 +340,9 @@ fn case_work_is_budget_times_orders() {
         .iter()
         .find(|c| c.name == "N-extreme-35-fixed-distance")
         .unwrap();
-    assert_eq!(sc.case_work(long), 100_000 * 36);
+    assert_eq!(sc.case_work(long), 200_000 * 36);
     let ideal = sc.cases.iter().find(|c| c.name == "N-ideal-35").unwrap();
-    assert_eq!(sc.case_work(ideal), 40_000 * 18);
+    assert_eq!(sc.case_work(ideal), 60_000 * 18);
+    let moderate = sc.cases.iter().find(|c| c.name == "N-moderate-35").unwrap();
+    assert_eq!(sc.case_work(moderate), 40_000 * 18);
 }
