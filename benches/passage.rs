@@ -77,7 +77,8 @@ fn bench(c: &mut Criterion) {
     // (the matrix without the fixed-distance case) on 2 threads: the search issue's target
     // is 30 s wall on 2 cores.
     let mut six = sc.clone();
-    six.cases.retain(|c| c.name != "N-extreme-35-fixed-distance");
+    six.cases
+        .retain(|c| c.name != "N-extreme-35-fixed-distance");
     assert_eq!(six.cases.len(), 6, "the six Table 2 cases");
     let mut g = c.benchmark_group("matrix");
     g.sample_size(10);
