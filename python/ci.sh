@@ -4,6 +4,8 @@
 #   bash python/ci.sh            # from anywhere; uses python3 (override with PYTHON=...)
 #
 # Environment: PYTHON (interpreter for the venv, default python3), CARGO_TARGET_DIR (honoured),
+# SHIPROUTE_CLI (a `shiproute` binary to test instead of building one; scripts/test-all.sh
+# passes the one its cargo test built),
 # SHIPROUTE_CI_PIP_SOURCE=1 also checks `pip install ./python` (maturin as PEP 517 backend)
 # in a second fresh venv, KEEP_CI_DIR=1 keeps the temporary folder.
 set -euo pipefail
@@ -33,11 +35,18 @@ step "maturin build --release"
 "$WORK/venv/bin/maturin" build --release -m python/Cargo.toml -o "$WORK/wheels"
 "$VPY" -m pip install -q "$WORK"/wheels/shiproute-*.whl
 
-step "cargo build --release -p shiproute-cli"
-cargo build --release -p shiproute-cli
-TARGET_DIR="$(cargo metadata --format-version 1 --no-deps |
-    "$VPY" -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')"
-export SHIPROUTE_CLI="$TARGET_DIR/release/shiproute"
+if [[ -n "${SHIPROUTE_CLI:-}" ]]; then
+    # scripts/test-all.sh passes the binary its `cargo test --workspace --release` has just
+    # built (the CLI's end-to-end tests run it): `cargo build -p shiproute-cli` would rebuild
+    # the dependencies without the tests' features, minutes on a fresh machine.
+    step "the CLI given in SHIPROUTE_CLI: $SHIPROUTE_CLI"
+else
+    step "cargo build --release -p shiproute-cli"
+    cargo build --release -p shiproute-cli
+    TARGET_DIR="$(cargo metadata --format-version 1 --no-deps |
+        "$VPY" -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')"
+    export SHIPROUTE_CLI="$TARGET_DIR/release/shiproute"
+fi
 test -x "$SHIPROUTE_CLI"
 
 if [[ "${SHIPROUTE_CI_PIP_SOURCE:-0}" == 1 ]]; then

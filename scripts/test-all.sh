@@ -50,5 +50,8 @@ else
         scripts/mutants.sh --in-diff "$base"
 fi
 echo "== python wheel + pytest"
-bash python/ci.sh
+# The CLI binary that `cargo test --workspace --release` built for its end-to-end tests
+# (fresh: cargo rebuilds it for them); python/ci.sh would otherwise build it again with the
+# dependencies' non-test features (3–4 min on a fresh 2-core machine).
+SHIPROUTE_CLI="$CARGO_TARGET_DIR/release/shiproute" bash python/ci.sh
 echo "== all tests passed"
