@@ -8,8 +8,9 @@
 # Compiles as little as possible: the tests run with `--release`, the profile of the README's
 # `cargo run --release` and of maturin's wheel, all in the one target folder (python/ci.sh
 # reuses it), and the fuzz crate is checked into that folder too. Expected on a fresh 2-core
-# machine: about 8-10 min in all, most of it the one optimised build, plus up to 8 min of
-# mutants when a commit changes the force, limit or formula files (MUTANTS_BUDGET_S).
+# machine: about 20 min in all (19 min 31 s on a fresh clone, 2 GHz EPYC, 2026-12-16), most of
+# it compiling (clippy, rustdoc, the optimised build, the wheel), plus up to 8 min of mutants
+# when a commit changes the force, limit or formula files (MUTANTS_BUDGET_S).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}"
