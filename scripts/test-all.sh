@@ -25,6 +25,10 @@ echo "== cargo check of the fuzz crate"
 cargo check --manifest-path fuzz/Cargo.toml -q
 echo "== cargo test --release"
 cargo test --workspace --release
+# The CLI binary that cargo test has just built for its end-to-end tests, kept aside for the
+# Python tests: the mutants step below builds mutated crates into the same target folder.
+mkdir -p "$CARGO_TARGET_DIR/ci"
+cp "$CARGO_TARGET_DIR/release/shiproute" "$CARGO_TARGET_DIR/ci/shiproute"
 echo "== mutants on the lines changed since the previous main commit"
 # cargo-mutants over the lines of the force, limit and formula files (scripts/mutants.sh FILES)
 # that this commit changed; a missed mutant fails CI. The base is MUTANTS_BASE, else HEAD~1
@@ -51,8 +55,8 @@ else
         scripts/mutants.sh --in-diff "$base"
 fi
 echo "== python wheel + pytest"
-# The CLI binary that `cargo test --workspace --release` built for its end-to-end tests
-# (fresh: cargo rebuilds it for them); python/ci.sh would otherwise build it again with the
-# dependencies' non-test features (3–4 min on a fresh 2-core machine).
-SHIPROUTE_CLI="$CARGO_TARGET_DIR/release/shiproute" bash python/ci.sh
+# The CLI binary kept aside after cargo test (fresh: cargo rebuilds it for the end-to-end
+# tests); python/ci.sh would otherwise build it again with the dependencies' non-test features
+# (3–4 min on a fresh 2-core machine).
+SHIPROUTE_CLI="$CARGO_TARGET_DIR/ci/shiproute" bash python/ci.sh
 echo "== all tests passed"
